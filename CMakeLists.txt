@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.25)
+project(bics VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Boundary-integral Stokes solver for deformable cells between walls")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BICS_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(BICS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(BICS_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+# ---- dependencies (all Debian 12 packages, see scripts/setup.sh) ------------------
+find_package(PkgConfig REQUIRED)
+# PETSc's .pc carries no -std flag in Debian's build, but never let one leak in.
+pkg_search_module(PETSC REQUIRED IMPORTED_TARGET PETSc)
+pkg_search_module(FFTW REQUIRED IMPORTED_TARGET fftw3)
+pkg_search_module(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)   # parallel flavour
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(BICS_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+endif()
+if(BICS_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(NOT benchmark_FOUND)
+    pkg_search_module(BENCHMARK IMPORTED_TARGET benchmark)
+  endif()
+endif()
+
+# ---- common flags -------------------------------------------------------------------
+add_library(bics_warnings INTERFACE)
+target_compile_options(bics_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+if(BICS_SANITIZE)
+  target_compile_options(bics_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(bics_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+configure_file(include/bics/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/bics/version.hpp @ONLY)
+
+# ---- library: one module per folder, dependencies one-way (docs/architecture.md) ---
+add_library(bics_core
+  src/util/error.cpp
+  src/util/petsc_env.cpp
+  src/sh/legendre.cpp
+  src/sh/grid.cpp
+  src/sh/coeffs.cpp
+  src/sh/transform.cpp
+  src/sh/rotation.cpp
+  src/surface/surface.cpp
+  src/surface/shapes.cpp
+)
+target_include_directories(bics_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig::FFTW
+                      PkgConfig::HDF5 MPI::MPI_CXX PRIVATE bics_warnings)
+
+# ---- the command line -----------------------------------------------------------------
+add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp)
+target_link_libraries(bics PRIVATE bics_core bics_warnings)
+
+if(BICS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BICS_BUILD_BENCHMARKS AND (benchmark_FOUND OR BENCHMARK_FOUND))
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,17 @@
+// bics accuracy STUDY [--csv]: error-versus-cost tables, one study per physical module.
+#include <cstdio>
+
+#include "bics/util/error.hpp"
+#include "commands.hpp"
+
+namespace bics::app {
+
+int accuracy(const Args& args) {
+  require(!args.empty(), "bics accuracy needs a study name: bics accuracy surface [--csv]");
+  const std::string& study = args[0];
+  const Args rest(args.begin() + 1, args.end());
+  if (study == "surface") return accuracy_surface(rest);
+  throw Error("unknown accuracy study '" + study + "'; available: surface");
+}
+
+}  // namespace bics::app

@@ -1,0 +1,14 @@
+#pragma once
+// Subcommands of the bics command line: each takes the arguments after its name and returns
+// the process exit status. PETSc (and MPI) is initialized before any of them runs.
+#include <string>
+#include <vector>
+
+namespace bics::app {
+
+using Args = std::vector<std::string>;
+
+int accuracy(const Args& args);
+int accuracy_surface(const Args& args);
+
+}  // namespace bics::app

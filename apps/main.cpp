@@ -1,0 +1,53 @@
+// bics: boundary-integral Stokes flow of deformable cells between two walls.
+//
+//   bics accuracy surface [--csv]     spectral accuracy and cost of the surface geometry
+//
+// Every subcommand accepts PETSc options (-log_view, -help, ...) after its own arguments.
+#include <petscsys.h>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "bics/util/error.hpp"
+#include "bics/util/petsc_env.hpp"
+#include "bics/version.hpp"
+#include "commands.hpp"
+
+namespace {
+const char* usage =
+    "usage: bics COMMAND [ARGS] [PETSc options]\n"
+    "\n"
+    "commands:\n"
+    "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface\n"
+    "  version                  print the version\n"
+    "  help                     this text\n";
+}
+
+int main(int argc, char** argv) {
+  bics::PetscEnvironment env(&argc, &argv, usage);
+  if (env.status() != 0) return 1;
+  const bool root = env.rank() == 0;
+  bics::app::Args args(argv + 1, argv + argc);
+  try {
+    if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+      if (root) std::fputs(usage, args.empty() ? stderr : stdout);
+      return args.empty() ? 2 : 0;
+    }
+    const std::string cmd = args[0];
+    args.erase(args.begin());
+    if (cmd == "version" || cmd == "--version") {
+      if (root) std::printf("bics %s\n", bics::version);
+      return 0;
+    }
+    if (cmd == "accuracy") return bics::app::accuracy(args);
+    if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), usage);
+    return 2;
+  } catch (const bics::Error& e) {
+    if (root) std::fprintf(stderr, "bics: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    if (root) std::fprintf(stderr, "bics: internal error: %s\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,6 @@
+add_executable(bench_sh bench_sh.cpp)
+if(TARGET benchmark::benchmark)
+  target_link_libraries(bench_sh PRIVATE bics_core benchmark::benchmark)
+else()
+  target_link_libraries(bench_sh PRIVATE bics_core PkgConfig::BENCHMARK)
+endif()

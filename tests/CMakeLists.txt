@@ -1,0 +1,30 @@
+include(Catch)
+
+add_executable(bics_tests
+  main.cpp
+  sh/test_legendre.cpp
+  sh/test_transform.cpp
+  sh/test_rotation.cpp
+  surface/test_geometry.cpp
+  surface/test_shapes.cpp
+  surface/test_parallel.cpp
+)
+target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)
+
+set(BICS_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+
+# Every test case at np = 1, one ctest entry each.
+catch_discover_tests(bics_tests PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}")
+
+# Tests tagged [parallel] again at np = 2: they must give the same numbers.
+add_test(NAME "parallel:np2" COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+         $<TARGET_FILE:bics_tests> "[parallel]")
+set_tests_properties("parallel:np2" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" PROCESSORS 2)
+
+# The command line: the accuracy study runs and prints its CSV header.
+add_test(NAME "cli:accuracy-surface" COMMAND bics accuracy surface --csv --pmax 8)
+set_tests_properties("cli:accuracy-surface" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "^case,quantity,param,value,error,seconds")
+add_test(NAME "cli:unknown-study" COMMAND bics accuracy nosuchstudy)
+set_tests_properties("cli:unknown-study" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)
