@@ -9,6 +9,7 @@
 // Quantities: area, volume (relative errors), mean curvature (max-norm error over the grid of
 // order 64, from the order-p coefficients), Gauss-Bonnet (int K dA - 4 pi), and the wall time of
 // one geometry evaluation (Surface construction on the grid of order p).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -28,19 +29,24 @@ namespace shapes = surface::shapes;
 constexpr double pi = std::numbers::pi;
 constexpr int pref = 64;
 
+// Wall time of one geometry evaluation: the best of five batches of at least 10 ms each.
 double seconds_per_geometry(const sh::ShTransform& tr, const sh::ShVector& x) {
   using clock = std::chrono::steady_clock;
-  int reps = 0;
-  const auto t0 = clock::now();
-  double elapsed = 0.0, sink = 0.0;
-  do {
-    const Surface s(tr, x);
-    sink += s.mean_curvature()(0, 0);
-    ++reps;
-    elapsed = std::chrono::duration<double>(clock::now() - t0).count();
-  } while (elapsed < 0.05 && reps < 10000);
+  double best = 1e300, sink = 0.0;
+  for (int batch = 0; batch < 5; ++batch) {
+    int reps = 0;
+    double elapsed = 0.0;
+    const auto t0 = clock::now();
+    do {
+      const Surface s(tr, x);
+      sink += s.mean_curvature()(0, 0);
+      ++reps;
+      elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+    } while (elapsed < 0.01);
+    best = std::min(best, elapsed / reps);
+  }
   if (std::isnan(sink)) throw Error("geometry evaluation produced NaN");
-  return elapsed / reps;
+  return best;
 }
 
 // Exact mean curvature of the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 at a point on it
