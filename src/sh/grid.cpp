@@ -12,24 +12,8 @@ void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weig
   nodes.assign(n, 0.0);
   weights.assign(n, 0.0);
   const double pi = std::numbers::pi;
-  for (int j = 0; j < (n + 1) / 2; ++j) {
-    // Tricomi's initial guess for the j-th largest root, then Newton.
-    double x = std::cos(pi * (j + 0.75) / (n + 0.5));
-    double dp = 1.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double pk = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = pk;
-      }
-      if (n == 1) p0 = 1.0;
-      dp = n * (x * p1 - p0) / (x * x - 1.0);
-      const double dx = p1 / dp;
-      x -= dx;
-      if (std::abs(dx) < 1e-16) break;
-    }
-    // recompute the derivative at the converged root
+  // P_n(x) and P_n'(x) by the three-term recurrence
+  auto legendre = [n](double x, double& dp) {
     double p0 = 1.0, p1 = x;
     for (int k = 2; k <= n; ++k) {
       const double pk = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
@@ -38,6 +22,18 @@ void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weig
     }
     if (n == 1) p0 = 1.0;
     dp = n * (x * p1 - p0) / (x * x - 1.0);
+    return p1;
+  };
+  for (int j = 0; j < (n + 1) / 2; ++j) {
+    // Tricomi's initial guess for the j-th largest root, then Newton.
+    double x = std::cos(pi * (j + 0.75) / (n + 0.5));
+    double dp = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      const double dx = legendre(x, dp) / dp;
+      x -= dx;
+      if (std::abs(dx) < 1e-16) break;
+    }
+    legendre(x, dp);  // the derivative at the converged root
     const double w = 2.0 / ((1.0 - x * x) * dp * dp);
     nodes[n - 1 - j] = x;
     nodes[j] = -x;

@@ -1,22 +1,15 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
-#include <random>
 
 #include "bics/sh/rotation.hpp"
 #include "support/convergence.hpp"
+#include "support/random.hpp"
 
 using namespace bics::sh;
+using bics::test::random_coeffs;
 
 namespace {
-ShCoeffs random_coeffs(int p, unsigned seed) {
-  std::mt19937 gen(seed);
-  std::normal_distribution<double> N;
-  ShCoeffs c(p);
-  for (int m = 0; m <= p; ++m)
-    for (int l = m; l <= p; ++l) c(l, m) = {N(gen), m == 0 ? 0.0 : N(gen)};
-  return c;
-}
 Eigen::Vector3d unit(double t, double f) { return {std::sin(t) * std::cos(f), std::sin(t) * std::sin(f), std::cos(t)}; }
 double at(const ShCoeffs& c, const Eigen::Vector3d& x) {
   double t, f;

@@ -1,22 +1,15 @@
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 
 #include "bics/sh/transform.hpp"
 #include "bics/util/error.hpp"
 #include "support/convergence.hpp"
+#include "support/random.hpp"
 
 using namespace bics::sh;
+using bics::test::random_coeffs;
 
 namespace {
-ShCoeffs random_coeffs(int p, unsigned seed) {
-  std::mt19937 gen(seed);
-  std::normal_distribution<double> N;
-  ShCoeffs c(p);
-  for (int m = 0; m <= p; ++m)
-    for (int l = m; l <= p; ++l) c(l, m) = {N(gen), m == 0 ? 0.0 : N(gen)};
-  return c;
-}
 double max_diff(const ShCoeffs& a, const ShCoeffs& b) { return (a.c - b.c).cwiseAbs().maxCoeff(); }
 
 // f = x y + z^3 + x z... on the unit sphere, in angles (band-limited, degree 3), and its derivatives
