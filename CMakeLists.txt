@@ -47,6 +47,7 @@ configure_file(include/bics/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/b
 add_library(bics_core
   src/util/error.cpp
   src/util/petsc_env.cpp
+  src/util/log.cpp
   src/sh/legendre.cpp
   src/sh/grid.cpp
   src/sh/coeffs.cpp
@@ -54,6 +55,9 @@ add_library(bics_core
   src/sh/rotation.cpp
   src/surface/surface.cpp
   src/surface/shapes.cpp
+  src/membrane/laws.cpp
+  src/membrane/membrane.cpp
+  src/membrane/seed.cpp
 )
 target_include_directories(bics_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
@@ -61,7 +65,7 @@ target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig:
                       PkgConfig::HDF5 MPI::MPI_CXX PRIVATE bics_warnings)
 
 # ---- the command line -----------------------------------------------------------------
-add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp)
+add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings)
 
 if(BICS_BUILD_TESTS)

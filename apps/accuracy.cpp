@@ -7,11 +7,12 @@
 namespace bics::app {
 
 int accuracy(const Args& args) {
-  require(!args.empty(), "bics accuracy needs a study name: bics accuracy surface [--csv]");
+  require(!args.empty(), "bics accuracy needs a study name: bics accuracy surface|membrane [--csv]");
   const std::string& study = args[0];
   const Args rest(args.begin() + 1, args.end());
   if (study == "surface") return accuracy_surface(rest);
-  throw Error("unknown accuracy study '" + study + "'; available: surface");
+  if (study == "membrane") return accuracy_membrane(rest);
+  throw Error("unknown accuracy study '" + study + "'; available: surface, membrane");
 }
 
 }  // namespace bics::app

@@ -9,8 +9,6 @@
 // Quantities: area, volume (relative errors), mean curvature (max-norm error over the grid of
 // order 64, from the order-p coefficients), Gauss-Bonnet (int K dA - 4 pi), and the wall time of
 // one geometry evaluation (Surface construction on the grid of order p).
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -29,24 +27,11 @@ namespace shapes = surface::shapes;
 constexpr double pi = std::numbers::pi;
 constexpr int pref = 64;
 
-// Wall time of one geometry evaluation: the best of five batches of at least 10 ms each.
 double seconds_per_geometry(const sh::ShTransform& tr, const sh::ShVector& x) {
-  using clock = std::chrono::steady_clock;
-  double best = 1e300, sink = 0.0;
-  for (int batch = 0; batch < 5; ++batch) {
-    int reps = 0;
-    double elapsed = 0.0;
-    const auto t0 = clock::now();
-    do {
-      const Surface s(tr, x);
-      sink += s.mean_curvature()(0, 0);
-      ++reps;
-      elapsed = std::chrono::duration<double>(clock::now() - t0).count();
-    } while (elapsed < 0.01);
-    best = std::min(best, elapsed / reps);
-  }
+  double sink = 0.0;
+  const double t = best_seconds([&] { sink += Surface(tr, x).mean_curvature()(0, 0); });
   if (std::isnan(sink)) throw Error("geometry evaluation produced NaN");
-  return best;
+  return t;
 }
 
 // Exact mean curvature of the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 at a point on it
@@ -66,33 +51,23 @@ struct Case {
 }  // namespace
 
 int accuracy_surface(const Args& args) {
-  bool csv = false;
-  int pmax = 32;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--csv") csv = true;
-    else if (args[i] == "--pmax" && i + 1 < args.size()) pmax = std::stoi(args[++i]);
-    else if (!args[i].empty() && args[i][0] == '-' && args[i].rfind("--", 0) != 0) ++i;  // a PETSc option
-    else throw Error("bics accuracy surface: unknown argument '" + args[i] + "'; usage: bics accuracy surface [--csv] [--pmax P]");
-  }
-  require(pmax >= 6 && pmax <= pref, "--pmax must lie in [6, 64]");
+  const StudyOptions opt = parse_study_options(args, "surface", 32, 6, pref);
+  const bool csv = opt.csv;
+  const int pmax = opt.pmax;
 
   const Eigen::Vector3d ax(1.0, 0.8, 0.6);
   const double A_exact = shapes::ellipsoid_area(ax[0], ax[1], ax[2]);
   const double V_exact = 4.0 * pi / 3.0 * ax.prod();
-  auto deform = [](const sh::ShVector& x, int p) {
-    const sh::ShTransform tr(p);
-    sh::GridVector g = tr.synthesize(x);
-    const sh::GridVector g0 = g;
-    g[0] += 0.1 * (2.0 * g0[1]).sin();
-    g[1] += 0.1 * (2.0 * g0[2]).sin();
-    g[2] += 0.1 * (2.0 * g0[0]).sin();
-    return tr.analyze(g);
-  };
   const std::vector<Case> cases = {
       {"ellipsoid", [&](int p) { return shapes::ellipsoid(p, ax[0], ax[1], ax[2]); }, true},
       {"ellipsoid-radial", [&](int p) { return shapes::ellipsoid_radial(p, ax[0], ax[1], ax[2]); }, true},
       {"rbc", [](int p) { return shapes::rbc_reference(p, 0.64); }, false},
-      {"rbc-deformed", [&](int p) { return deform(shapes::rbc_reference(p, 0.64), p); }, false},
+      {"rbc-deformed", [](int p) {
+         return shapes::mapped(shapes::rbc_reference(p, 0.64), [](const Eigen::Vector3d& v) {
+           return Eigen::Vector3d(v.x() + 0.1 * std::sin(2 * v.y()), v.y() + 0.1 * std::sin(2 * v.z()),
+                                  v.z() + 0.1 * std::sin(2 * v.x()));
+         });
+       }, false},
   };
 
   const sh::ShTransform fine(pref);

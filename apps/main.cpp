@@ -1,10 +1,12 @@
 // bics: boundary-integral Stokes flow of deformable cells between two walls.
 //
 //   bics accuracy surface [--csv]     spectral accuracy and cost of the surface geometry
+//   bics accuracy membrane [--csv]    accuracy and cost of the membrane loads
 //
 // Every subcommand accepts PETSc options (-log_view, -help, ...) after its own arguments.
 #include <petscsys.h>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -19,7 +21,7 @@ const char* usage =
     "usage: bics COMMAND [ARGS] [PETSc options]\n"
     "\n"
     "commands:\n"
-    "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface\n"
+    "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane\n"
     "  version                  print the version\n"
     "  help                     this text\n";
 }
@@ -27,6 +29,8 @@ const char* usage =
 int main(int argc, char** argv) {
   bics::PetscEnvironment env(&argc, &argv, usage);
   if (env.status() != 0) return 1;
+  // `bics ... | head` should end quietly, as any command-line tool does, not in PETSc's handler
+  std::signal(SIGPIPE, SIG_DFL);
   const bool root = env.rank() == 0;
   bics::app::Args args(argv + 1, argv + argc);
   try {

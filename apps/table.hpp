@@ -1,9 +1,14 @@
 #pragma once
 // Error-versus-cost tables shared by every `bics accuracy STUDY`: the same columns
 // case,quantity,param,value,error,seconds in the aligned and the CSV form.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "bics/util/error.hpp"
 
 namespace bics::app {
 
@@ -31,5 +36,55 @@ class AccuracyTable {
  private:
   bool csv_;
 };
+
+/// Options shared by the accuracy studies: --csv and --pmax P (in [lo, hi]); PETSc options
+/// (single dash) are left to PETSc.
+struct StudyOptions {
+  bool csv = false;
+  int pmax = 0;
+};
+
+inline StudyOptions parse_study_options(const std::vector<std::string>& args, const std::string& study, int pmax,
+                                        int lo, int hi) {
+  StudyOptions o{false, pmax};
+  const std::string usage = "usage: bics accuracy " + study + " [--csv] [--pmax P]";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--csv") {
+      o.csv = true;
+    } else if (args[i] == "--pmax") {
+      require(i + 1 < args.size(), "--pmax needs a value; " + usage);
+      try {
+        o.pmax = std::stoi(args[++i]);
+      } catch (const std::exception&) {
+        throw Error("--pmax takes a whole number, got '" + args[i] + "'; " + usage);
+      }
+    } else if (args[i].size() > 1 && args[i][0] == '-' && args[i][1] != '-') {
+      if (i + 1 < args.size() && args[i + 1][0] != '-') ++i;  // a PETSc option and its value
+    } else {
+      throw Error("bics accuracy " + study + ": unknown argument '" + args[i] + "'; " + usage);
+    }
+  }
+  require(o.pmax >= lo && o.pmax <= hi,
+          "--pmax must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + std::to_string(o.pmax) + ")");
+  return o;
+}
+
+/// Wall time of one call of work: the best of `batches` batches of at least 10 ms each.
+inline double best_seconds(const std::function<void()>& work, int batches = 5) {
+  using clock = std::chrono::steady_clock;
+  double best = 1e300;
+  for (int b = 0; b < batches; ++b) {
+    int reps = 0;
+    double elapsed = 0.0;
+    const auto t0 = clock::now();
+    do {
+      work();
+      ++reps;
+      elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+    } while (elapsed < 0.01);
+    best = std::min(best, elapsed / reps);
+  }
+  return best;
+}
 
 }  // namespace bics::app

@@ -8,6 +8,8 @@ add_executable(bics_tests
   surface/test_geometry.cpp
   surface/test_shapes.cpp
   surface/test_parallel.cpp
+  membrane/test_consistency.cpp
+  membrane/test_analytic.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)
@@ -26,5 +28,8 @@ set_tests_properties("parallel:np2" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" PR
 add_test(NAME "cli:accuracy-surface" COMMAND bics accuracy surface --csv --pmax 8)
 set_tests_properties("cli:accuracy-surface" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "^case,quantity,param,value,error,seconds")
+add_test(NAME "cli:accuracy-membrane" COMMAND bics accuracy membrane --csv --pmax 8)
+set_tests_properties("cli:accuracy-membrane" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "capsule:skalak-C1,load-max-rel,8,")
 add_test(NAME "cli:unknown-study" COMMAND bics accuracy nosuchstudy)
 set_tests_properties("cli:unknown-study" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)

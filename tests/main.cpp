@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   int pargc = 1;
   char** pargv = argv;
   if (PetscInitialize(&pargc, &pargv, nullptr, nullptr) != 0) return 1;
+  PetscLogDefaultBegin();  // event counts: tests check that inactive terms are never evaluated
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   Catch::Session session;

@@ -78,6 +78,16 @@ ShCoeffs ShTransform::analyze(const GridField& f) const {
   return out;
 }
 
+GridField ShTransform::d_phi(const GridField& f) const {
+  const int nlat = grid_.nlat(), nlon = grid_.nlon();
+  require(f.rows() == nlat && f.cols() == nlon, "d_phi: field is not on the grid of order " + std::to_string(order()));
+  std::copy(f.data(), f.data() + f.size(), fft_->real);
+  fftw_execute(fft_->r2c);
+  std::vector<std::complex<double>> G(std::size_t(nlat) * nhalf_);
+  for (std::size_t j = 0; j < G.size(); ++j) G[j] = {fft_->half[j][0] / nlon, fft_->half[j][1] / nlon};
+  return fourier_synthesis(G, 1);
+}
+
 ShVector ShTransform::analyze(const GridVector& f) const {
   return {analyze(f[0]), analyze(f[1]), analyze(f[2])};
 }

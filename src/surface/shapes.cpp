@@ -68,6 +68,24 @@ sh::ShVector transformed(const sh::ShVector& x, const Eigen::Matrix3d& A, const 
   return y;
 }
 
+sh::ShVector mapped(const sh::ShVector& x, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& map) {
+  const sh::ShTransform tr(x[0].p);
+  const sh::GridVector g = tr.synthesize(x);
+  sh::GridVector y = g;
+  for (Eigen::Index j = 0; j < g[0].size(); ++j) {
+    const Eigen::Vector3d v = map(Eigen::Vector3d(g[0](j), g[1](j), g[2](j)));
+    for (int c = 0; c < 3; ++c) y[c](j) = v[c];
+  }
+  return tr.analyze(y);
+}
+
+sh::ShVector smoothly_deformed(const sh::ShVector& x, double a) {
+  return mapped(x, [a](const Eigen::Vector3d& v) {
+    return Eigen::Vector3d(v.x() + a * (std::sin(1.3 * v.y() + 0.2) + 0.8 * v.x()),
+                           v.y() + a * (std::cos(0.7 * v.x()) - 1.0 - 0.4 * v.y()), v.z() + a * std::sin(v.x() + v.y()));
+  });
+}
+
 sh::ShVector sphere(int p, double radius, const Eigen::Vector3d& center) {
   return transformed(ellipsoid(p, radius, radius, radius), Eigen::Matrix3d::Identity(), center);
 }

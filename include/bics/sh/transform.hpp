@@ -48,6 +48,10 @@ class ShTransform {
   /// Value and all first and second derivatives at once (shares the Legendre sums).
   GridDerivatives synthesize_derivatives(const ShCoeffs& c) const;
 
+  /// d/dphi of a grid field by FFT on each latitude ring (degrees up to p per ring; the ring's
+  /// Nyquist mode is dropped). For fields that are smooth along rings but not on the sphere.
+  GridField d_phi(const GridField& f) const;
+
   /// Legendre table of order m (rows: latitudes, columns: l = m..p) and its theta-derivatives.
   const Eigen::MatrixXd& legendre(int m) const { return P_[m]; }
 

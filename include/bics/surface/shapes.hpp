@@ -16,6 +16,14 @@ sh::ShVector from_function(int p, const std::function<Eigen::Vector3d(double the
 /// x -> A x + b applied to every point of the surface (rotation, scaling, translation).
 sh::ShVector transformed(const sh::ShVector& x, const Eigen::Matrix3d& A, const Eigen::Vector3d& b);
 
+/// The surface y = map(x) for every point x of the given surface, at the same order
+/// (sampled on its grid and analyzed: exact when the result is band-limited).
+sh::ShVector mapped(const sh::ShVector& x, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& map);
+
+/// A fixed smooth (not band-limited) test deformation of amplitude a, used by the accuracy
+/// studies and tests: x -> x + a (sin(1.3 y + 0.2) + 0.8 x, cos(0.7 x) - 1 - 0.4 y, sin(x + y)).
+sh::ShVector smoothly_deformed(const sh::ShVector& x, double a);
+
 sh::ShVector sphere(int p, double radius = 1.0, const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
 
 /// Ellipsoid with semi-axes a, b, c along x, y, z, parametrized as (a sin t cos f, b sin t sin f, c cos t):
