@@ -58,6 +58,9 @@ add_library(bics_core
   src/membrane/laws.cpp
   src/membrane/membrane.cpp
   src/membrane/seed.cpp
+  src/kernels/free_space.cpp
+  src/quadrature/sources.cpp
+  src/quadrature/singular.cpp
 )
 target_include_directories(bics_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
