@@ -61,6 +61,9 @@ add_library(bics_core
   src/kernels/free_space.cpp
   src/quadrature/sources.cpp
   src/quadrature/singular.cpp
+  src/solver/velocity.cpp
+  src/solver/model.cpp
+  src/diagnostics/shape.cpp
 )
 target_include_directories(bics_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)

@@ -11,6 +11,8 @@ add_executable(bics_tests
   membrane/test_consistency.cpp
   membrane/test_analytic.cpp
   quadrature/test_singular.cpp
+  solver/test_velocity.cpp
+  solver/test_drop.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)

@@ -1,0 +1,80 @@
+// The velocity solver: GMRES only where a viscosity contrast asks for it, iteration counts bounded
+// in p (second-kind equation), and the same numbers on any number of ranks.
+#include <catch2/catch.hpp>
+#include <petscsys.h>
+
+#include <cmath>
+
+#include "bics/membrane/membrane.hpp"
+#include "bics/solver/velocity.hpp"
+#include "bics/surface/shapes.hpp"
+
+using namespace bics;
+namespace shapes = surface::shapes;
+
+namespace {
+sh::ShVector tension_load(const sh::ShVector& x, double sigma) {
+  membrane::Membrane m(x, 2 * x[0].p);
+  m.add(std::make_unique<membrane::SurfaceTensionLaw>(sigma));
+  return m.load(x);
+}
+}  // namespace
+
+TEST_CASE("GMRES iterations stay bounded as p grows (lambda = 5 and 0.2)", "[solver]") {
+  kernels::FreeSpaceKernel kernel;
+  for (double lambda : {5.0, 0.2}) {
+    std::vector<int> its;
+    for (int p : {8, 12, 16}) {
+      solver::Discretization d;
+      d.p = p;
+      d.q_smooth = d.q_singular = 2 * p;
+      solver::VelocitySolver vs(kernel, {1.0}, d, PETSC_COMM_SELF);
+      const sh::ShVector x = shapes::smoothly_deformed(shapes::capsule_reference(p, 0.98), 0.1);
+      vs.solve({x}, {tension_load(x, 2.0)}, {lambda});
+      its.push_back(vs.last_iterations());
+    }
+    INFO("lambda = " << lambda << ": iterations " << its[0] << ", " << its[1] << ", " << its[2]);
+    CHECK(its[0] > 0);
+    CHECK(its[2] <= its[0] + 2);
+    CHECK(its[2] <= 20);
+  }
+}
+
+TEST_CASE("Velocities do not depend on the number of ranks", "[solver][parallel]") {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  const int p = 8;
+  solver::Discretization d;
+  d.p = p;
+  d.q_smooth = d.q_singular = 2 * p;
+  kernels::FreeSpaceKernel kernel;
+  // two deformed drops three radii apart along the flow
+  const std::vector<sh::ShVector> x = {
+      shapes::transformed(shapes::smoothly_deformed(shapes::sphere(p), 0.05), Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.2, 0, -1.5)),
+      shapes::transformed(shapes::smoothly_deformed(shapes::sphere(p), 0.08), Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.2, 0.1, 1.5))};
+  const std::vector<sh::ShVector> f = {tension_load(x[0], 3.0), tension_load(x[1], 2.0)};
+  for (const std::vector<double>& lambda : {std::vector<double>{1.0, 1.0}, std::vector<double>{4.0, 0.5}}) {
+    solver::VelocitySolver serial(kernel, {1.0}, d, PETSC_COMM_SELF);
+    const std::vector<kernels::Points> ref = serial.solve(x, f, lambda);
+    // distributed: cell c on rank c % size
+    std::vector<sh::ShVector> xl, fl;
+    std::vector<double> ll;
+    std::vector<int> mine;
+    for (int c = 0; c < 2; ++c)
+      if (c % size == rank) {
+        xl.push_back(x[c]);
+        fl.push_back(f[c]);
+        ll.push_back(lambda[c]);
+        mine.push_back(c);
+      }
+    solver::VelocitySolver par(kernel, {1.0}, d, PETSC_COMM_WORLD);
+    const std::vector<kernels::Points> u = par.solve(xl, fl, ll);
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      const double err = (u[k] - ref[mine[k]]).cwiseAbs().maxCoeff();
+      INFO("lambda = (" << lambda[0] << ", " << lambda[1] << "), cell " << mine[k] << ", rank " << rank << ": " << err);
+      if (lambda[0] == 1.0 && lambda[1] == 1.0) CHECK(err == 0.0);
+      else CHECK(err < 1e-9);
+    }
+  }
+}
