@@ -71,7 +71,8 @@ target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig:
                       PkgConfig::HDF5 MPI::MPI_CXX PRIVATE bics_warnings)
 
 # ---- the command line -----------------------------------------------------------------
-add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp)
+add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
+               apps/accuracy_quadrature.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings)
 
 if(BICS_BUILD_TESTS)

@@ -7,12 +7,13 @@
 namespace bics::app {
 
 int accuracy(const Args& args) {
-  require(!args.empty(), "bics accuracy needs a study name: bics accuracy surface|membrane [--csv]");
+  require(!args.empty(), "bics accuracy needs a study name: bics accuracy surface|membrane|quadrature [--csv]");
   const std::string& study = args[0];
   const Args rest(args.begin() + 1, args.end());
   if (study == "surface") return accuracy_surface(rest);
   if (study == "membrane") return accuracy_membrane(rest);
-  throw Error("unknown accuracy study '" + study + "'; available: surface, membrane");
+  if (study == "quadrature") return accuracy_quadrature(rest);
+  throw Error("unknown accuracy study '" + study + "'; available: surface, membrane, quadrature");
 }
 
 }  // namespace bics::app

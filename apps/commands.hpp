@@ -11,5 +11,6 @@ using Args = std::vector<std::string>;
 int accuracy(const Args& args);
 int accuracy_surface(const Args& args);
 int accuracy_membrane(const Args& args);
+int accuracy_quadrature(const Args& args);
 
 }  // namespace bics::app

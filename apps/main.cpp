@@ -2,6 +2,7 @@
 //
 //   bics accuracy surface [--csv]     spectral accuracy and cost of the surface geometry
 //   bics accuracy membrane [--csv]    accuracy and cost of the membrane loads
+//   bics accuracy quadrature [--csv]  accuracy and cost of the on-surface layer potentials
 //
 // Every subcommand accepts PETSc options (-log_view, -help, ...) after its own arguments.
 #include <petscsys.h>
@@ -21,7 +22,8 @@ const char* usage =
     "usage: bics COMMAND [ARGS] [PETSc options]\n"
     "\n"
     "commands:\n"
-    "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane\n"
+    "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
+    "                           quadrature\n"
     "  version                  print the version\n"
     "  help                     this text\n";
 }

@@ -13,6 +13,7 @@ add_executable(bics_tests
   quadrature/test_singular.cpp
   solver/test_velocity.cpp
   solver/test_drop.cpp
+  solver/test_capsule.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)
@@ -34,5 +35,8 @@ set_tests_properties("cli:accuracy-surface" PROPERTIES ENVIRONMENT "${BICS_TEST_
 add_test(NAME "cli:accuracy-membrane" COMMAND bics accuracy membrane --csv --pmax 8)
 set_tests_properties("cli:accuracy-membrane" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "capsule:skalak-C1,load-max-rel,8,")
+add_test(NAME "cli:accuracy-quadrature-bad-pmax" COMMAND bics accuracy quadrature --pmax 99)
+set_tests_properties("cli:accuracy-quadrature-bad-pmax" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "--pmax must lie in \\[8, 36\\]")
 add_test(NAME "cli:unknown-study" COMMAND bics accuracy nosuchstudy)
 set_tests_properties("cli:unknown-study" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)
