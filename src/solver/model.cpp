@@ -1,5 +1,8 @@
 #include "bics/solver/model.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 
@@ -53,6 +56,64 @@ void rk_step(RkScheme scheme, const Rhs& rhs, double t, double dt, std::vector<s
   const auto k4 = rhs(t + dt, axpy(x, dt, k3));
   for (std::size_t i = 0; i < x.size(); ++i)
     for (int c = 0; c < 3; ++c) x[i][c].c += dt / 6.0 * (k1[i][c].c + 2.0 * k2[i][c].c + 2.0 * k3[i][c].c + k4[i][c].c);
+}
+
+AdaptiveRk23::AdaptiveRk23(AdaptiveOptions o) : o_(o) {
+  require(o.rtol > 0 && o.atol > 0, "adaptive time stepping: rtol and atol must be positive");
+  require(o.dt_min > 0 && o.dt_max >= o.dt_min, "adaptive time stepping: need 0 < dt_min <= dt_max");
+}
+
+StepReport AdaptiveRk23::step(const Rhs& rhs, double t, double dt, std::vector<sh::ShVector>& x) {
+  // Bogacki-Shampine tableau
+  const auto k1 = rhs(t, x);
+  const auto k2 = rhs(t + 0.5 * dt, axpy(x, 0.5 * dt, k1));
+  const auto k3 = rhs(t + 0.75 * dt, axpy(x, 0.75 * dt, k2));
+  std::vector<sh::ShVector> x3 = x;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int c = 0; c < 3; ++c) x3[i][c].c += dt * (2.0 / 9.0 * k1[i][c].c + 1.0 / 3.0 * k2[i][c].c + 4.0 / 9.0 * k3[i][c].c);
+  const auto k4 = rhs(t + dt, x3);
+  double err = 0.0;
+  bool finite = true;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::VectorXcd e = dt * (-5.0 / 72.0 * k1[i][c].c + 1.0 / 12.0 * k2[i][c].c + 1.0 / 9.0 * k3[i][c].c -
+                                       1.0 / 8.0 * k4[i][c].c);
+      for (Eigen::Index j = 0; j < e.size(); ++j) {
+        const double scale = o_.atol + o_.rtol * std::abs(x3[i][c].c[j]);
+        const double r = std::abs(e[j]) / scale;
+        finite = finite && std::isfinite(r) && std::isfinite(std::abs(x3[i][c].c[j]));
+        err = std::max(err, r);
+      }
+    }
+  StepReport rep;
+  rep.dt_used = dt;
+  rep.error = finite ? err : INFINITY;
+  const double factor = finite ? std::clamp(0.9 * std::pow(std::max(err, 1e-10), -1.0 / 3.0), 0.2, 2.0) : 0.2;
+  rep.dt_next = std::clamp(dt * factor, o_.dt_min, o_.dt_max);
+  rep.accepted = finite && err <= 1.0;
+  if (rep.accepted) {
+    x = std::move(x3);
+    ++accepted_;
+  } else {
+    ++rejected_;
+  }
+  return rep;
+}
+
+double AdaptiveRk23::advance(const Rhs& rhs, double t0, double t1, double dt, std::vector<sh::ShVector>& x) {
+  double t = t0;
+  while (t < t1 - 1e-14 * std::max(1.0, std::abs(t1))) {
+    const double h = std::min(dt, t1 - t);
+    const StepReport r = step(rhs, t, h, x);
+    if (r.accepted) t += h;
+    else if (h <= o_.dt_min * (1 + 1e-12))
+      throw Error("adaptive time stepping: the step fell to dt_min = " + std::to_string(o_.dt_min) + " at t = " +
+                  std::to_string(t) + " (error estimate " + std::to_string(r.error) +
+                  "); the run is unstable or too stiff for explicit steps: lower Ca stiffness, raise p, or use the "
+                  "semi-implicit scheme");
+    dt = r.dt_next;
+  }
+  return dt;
 }
 
 }  // namespace bics::solver

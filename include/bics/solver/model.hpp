@@ -41,4 +41,35 @@ enum class RkScheme { Heun2, Classic4 };
 /// One explicit Runge-Kutta step of size dt (Heun's second-order or the classical fourth-order method).
 void rk_step(RkScheme scheme, const Rhs& rhs, double t, double dt, std::vector<sh::ShVector>& x);
 
+/// Error-controlled Bogacki-Shampine 3(2) steps: the third-order solution is kept, the embedded
+/// second-order one estimates the error e = max over cells and coefficients of
+/// |x3 - x2|/(atol + rtol |x3|). A step with e <= 1 is accepted; otherwise (or if anything is not
+/// finite) it is rejected and the state is left exactly as it was. The next dt is
+/// dt 0.9 e^(-1/3), limited to [dt/5, 2 dt] and [dt_min, dt_max].
+struct AdaptiveOptions {
+  double rtol = 1e-4, atol = 1e-6;
+  double dt_min = 1e-9, dt_max = 1.0;
+};
+
+struct StepReport {
+  bool accepted = false;
+  double dt_used = 0, dt_next = 0, error = 0;
+};
+
+class AdaptiveRk23 {
+ public:
+  explicit AdaptiveRk23(AdaptiveOptions o = {});
+  /// One attempt from t with step dt; x changes only if the step is accepted.
+  StepReport step(const Rhs& rhs, double t, double dt, std::vector<sh::ShVector>& x);
+  /// Advances from t0 to t1 (last step shortened to land on t1), starting with dt; returns the
+  /// next step size. Throws bics::Error if the step size falls below dt_min.
+  double advance(const Rhs& rhs, double t0, double t1, double dt, std::vector<sh::ShVector>& x);
+  int accepted() const { return accepted_; }
+  int rejected() const { return rejected_; }
+
+ private:
+  AdaptiveOptions o_;
+  int accepted_ = 0, rejected_ = 0;
+};
+
 }  // namespace bics::solver
