@@ -72,7 +72,7 @@ target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig:
 
 # ---- the command line -----------------------------------------------------------------
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
-               apps/accuracy_quadrature.cpp)
+               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings)
 
 if(BICS_BUILD_TESTS)

@@ -12,5 +12,6 @@ int accuracy(const Args& args);
 int accuracy_surface(const Args& args);
 int accuracy_membrane(const Args& args);
 int accuracy_quadrature(const Args& args);
+int accuracy_capsule(const Args& args);
 
 }  // namespace bics::app

@@ -3,6 +3,7 @@
 //   bics accuracy surface [--csv]     spectral accuracy and cost of the surface geometry
 //   bics accuracy membrane [--csv]    accuracy and cost of the membrane loads
 //   bics accuracy quadrature [--csv]  accuracy and cost of the on-surface layer potentials
+//   bics accuracy capsule [--csv]     accuracy versus p and dt of a capsule run, cost per step
 //
 // Every subcommand accepts PETSc options (-log_view, -help, ...) after its own arguments.
 #include <petscsys.h>
@@ -23,7 +24,7 @@ const char* usage =
     "\n"
     "commands:\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
-    "                           quadrature\n"
+    "                           quadrature, capsule\n"
     "  version                  print the version\n"
     "  help                     this text\n";
 }
