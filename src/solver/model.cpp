@@ -17,16 +17,16 @@ std::vector<sh::ShVector> CellModel::loads(const std::vector<sh::ShVector>& x) c
   std::vector<sh::ShVector> f(x.size());
   const int p = solver_.discretization().p;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (cells_[i].membrane) f[i] = cells_[i].membrane->load(x[i]);
+    if (cells_[i].membrane && !cells_[i].body.rigid) f[i] = cells_[i].membrane->load(x[i]);
     else f[i] = {sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
   }
   return f;
 }
 
 std::vector<sh::ShVector> CellModel::velocity(const std::vector<sh::ShVector>& x) {
-  std::vector<double> lambda(cells_.size());
-  for (std::size_t i = 0; i < cells_.size(); ++i) lambda[i] = cells_[i].lambda;
-  const std::vector<Points> u = solver_.solve(x, loads(x), lambda);
+  std::vector<Body> bodies(cells_.size());
+  for (std::size_t i = 0; i < cells_.size(); ++i) bodies[i] = cells_[i].body;
+  const std::vector<Points> u = solver_.solve(x, loads(x), bodies);
   std::vector<sh::ShVector> uc(u.size());
   for (std::size_t i = 0; i < u.size(); ++i)
     uc[i] = tp_.analyze(quadrature::to_grid(u[i], tp_.grid().nlat(), tp_.grid().nlon()));

@@ -1,5 +1,6 @@
 #include "bics/solver/velocity.hpp"
 
+#include <cmath>
 #include <numbers>
 
 #include "bics/util/error.hpp"
@@ -40,13 +41,18 @@ void for_each_source_block(const std::vector<int>& owner, Body&& body) {
 struct VelocitySolver::Cells {
   std::vector<surface::Surface> on_p, on_q;   // each cell on the order-p and upsampled grids
   std::vector<quadrature::SurfaceSources> src;
-  std::vector<double> lambda;
+  std::vector<Body> body;
+  std::vector<double> c;         // double-layer coefficient: 1 - lambda (fluid), 1 (rigid)
+  // rigid projections: area, area centroid and the matrix M = int (|r|^2 I - r r^T) dA (order-p grid)
+  std::vector<double> area;
+  std::vector<Eigen::Vector3d> centroid;
+  std::vector<Eigen::Matrix3d> Minv;
   // global far-field source list (all ranks' cells, upsampled), with owner cell ids
   Points y_all, n_all;
   Eigen::VectorXd w_all;
   std::vector<int> owner_all;  // global cell index of each source
   int first_global = 0;        // global index of this rank's first cell
-  std::vector<double> lambda_all;
+  std::vector<double> c_all;  // double-layer coefficient of every global cell
   int npts_p = 0;
 };
 
@@ -58,14 +64,14 @@ VelocitySolver::VelocitySolver(const kernels::Kernel& kernel, ShearFlow flow, Di
 VelocitySolver::~VelocitySolver() = default;
 
 void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Points>& u, std::vector<Points>& out) const {
-  // out_i = sum_j (1 - lambda_j) DL_j[u_j](x_i)
+  // out_i = sum_j c_j DL_j[u_j](x_i), c_j = 1 - lambda_j (fluid) or 1 (rigid, density psi_j)
   const std::size_t nc = cells.on_p.size();
   Points m_local(0, 3);
   std::vector<sh::ShVector> uc(nc);
   for (std::size_t i = 0; i < nc; ++i) {
     uc[i] = tp_.analyze(quadrature::to_grid(u[i], tp_.grid().nlat(), tp_.grid().nlon()));
     const Points uq = quadrature::to_points(tq_.synthesize(sh::resample(uc[i], d_.q_smooth)));
-    Points m = quadrature::weighted(uq, cells.src[i].w) * (1.0 - cells.lambda[i]);
+    Points m = quadrature::weighted(uq, cells.src[i].w) * cells.c[i];
     Points grown(m_local.rows() + m.rows(), 3);
     grown << m_local, m;
     m_local = std::move(grown);
@@ -73,16 +79,16 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
   const Points m_all = allgather_rows(m_local, comm_);
   for (std::size_t i = 0; i < nc; ++i) {
     const int gi = cells.first_global + int(i);
-    if (cells.lambda[i] != 1.0) {
+    if (cells.c[i] != 0.0) {
       log::Scope scope(log::event("QuadSingular"));
-      out[i] += (1.0 - cells.lambda[i]) * singular_.double_layer(cells.on_p[i], uc[i]);
+      out[i] += cells.c[i] * singular_.double_layer(cells.on_p[i], uc[i]);
     }
     // other cells (and the regular remainder of the own one): smooth rule
     log::Scope scope(log::event("FarField"));
     Points acc = Points::Zero(out[i].rows(), 3);
     const Points xt = quadrature::to_points(cells.on_p[i].position());
     for_each_source_block(cells.owner_all, [&](int gj, auto rows) {
-      if (cells.lambda_all[gj] == 1.0) return;
+      if (cells.c_all[gj] == 0.0) return;
       if (gj != gi) kernel_.stresslet(xt, cells.y_all(rows, Eigen::all), cells.n_all(rows, Eigen::all), m_all(rows, Eigen::all), acc);
       if (kernel_.has_regular_part())
         kernel_.regular_stresslet(xt, cells.y_all(rows, Eigen::all), cells.n_all(rows, Eigen::all), m_all(rows, Eigen::all), acc);
@@ -103,26 +109,55 @@ PetscErrorCode VelocitySolver::mult(Mat A, Vec xv, Vec yv) {
   std::vector<Points> u(nc), out(nc);
   for (std::size_t i = 0; i < nc; ++i) {
     u[i] = Eigen::Map<const Points>(xa + i * 3 * cells.npts_p, cells.npts_p, 3);
-    out[i] = 0.5 * (1.0 + cells.lambda[i]) * u[i];
+    // fluid: (1 + lambda)/2 u; rigid: (1/2 + P) psi
+    out[i] = cells.body[i].rigid ? Points(0.5 * u[i] + self->rigid_projection(cells, i, u[i]))
+                                 : Points(0.5 * (1.0 + cells.body[i].lambda) * u[i]);
   }
   PetscCall(VecRestoreArrayRead(xv, &xa));
   std::vector<Points> dl(nc);
   for (std::size_t i = 0; i < nc; ++i) dl[i] = Points::Zero(cells.npts_p, 3);
   self->apply_double_layer(cells, u, dl);
   PetscCall(VecGetArray(yv, &ya));
+  // fluid rows: A u - sum c DL; rigid rows: (1/2 + P) psi + sum c DL (their right-hand side is -b)
   for (std::size_t i = 0; i < nc; ++i)
-    Eigen::Map<Points>(ya + i * 3 * cells.npts_p, cells.npts_p, 3) = out[i] - dl[i];
+    Eigen::Map<Points>(ya + i * 3 * cells.npts_p, cells.npts_p, 3) = cells.body[i].rigid ? Points(out[i] + dl[i]) : Points(out[i] - dl[i]);
   PetscCall(VecRestoreArray(yv, &ya));
   PetscFunctionReturn(0);
 }
 
 std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, const std::vector<sh::ShVector>& f,
                                           const std::vector<double>& lambda) {
-  require(x.size() == f.size() && x.size() == lambda.size(), "velocity solver: one shape, load and lambda per cell");
+  std::vector<Body> bodies;
+  for (double l : lambda) bodies.push_back(Body::fluid(l));
+  return solve(x, f, bodies);
+}
+
+Points VelocitySolver::rigid_projection(const Cells& cells, std::size_t i, const Points& psi) const {
+  // P[psi] = U + Omega x r, U = (1/A) int psi dA, Omega = M^-1 int r x psi dA, r = x - centroid
+  const surface::Surface& s = cells.on_p[i];
+  const sh::GridField w = s.grid().weights() * s.area_element();
+  const Points xs = quadrature::to_points(s.position());
+  Eigen::Vector3d U = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
+  for (Eigen::Index j = 0; j < psi.rows(); ++j) {
+    const Eigen::Vector3d r = xs.row(j).transpose() - cells.centroid[i], v = psi.row(j).transpose();
+    U += w(j) * v;
+    T += w(j) * r.cross(v);
+  }
+  U /= cells.area[i];
+  const Eigen::Vector3d Om = cells.Minv[i] * T;
+  Points out(psi.rows(), 3);
+  for (Eigen::Index j = 0; j < psi.rows(); ++j)
+    out.row(j) = (U + Om.cross(xs.row(j).transpose() - cells.centroid[i])).transpose();
+  return out;
+}
+
+std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, const std::vector<sh::ShVector>& f,
+                                          const std::vector<Body>& bodies) {
+  require(x.size() == f.size() && x.size() == bodies.size(), "velocity solver: one shape, load and body per cell");
   const std::size_t nc = x.size();
   Cells cells;
   cells.npts_p = tp_.grid().size();
-  cells.lambda = lambda;
+  cells.body = bodies;
   {
     log::Scope scope(log::event("CellGeometry"));
     for (std::size_t i = 0; i < nc; ++i) {
@@ -130,6 +165,22 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
       cells.on_p.emplace_back(tp_, x[i]);
       cells.on_q.emplace_back(tq_, x[i]);
       cells.src.push_back(quadrature::surface_sources(cells.on_q.back()));
+      cells.c.push_back(bodies[i].rigid ? 1.0 : 1.0 - bodies[i].lambda);
+      const surface::Surface& s = cells.on_p.back();
+      const double A = s.area();
+      Eigen::Vector3d c;
+      for (int k = 0; k < 3; ++k) c[k] = s.integrate(s.position()[k]) / A;
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      if (bodies[i].rigid) {
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b)
+            M(a, b) = -s.integrate((s.position()[a] - c[a]) * (s.position()[b] - c[b]));
+        const double tr = -M.trace();
+        M += tr * Eigen::Matrix3d::Identity();
+      }
+      cells.area.push_back(A);
+      cells.centroid.push_back(c);
+      cells.Minv.push_back(bodies[i].rigid ? Eigen::Matrix3d(M.inverse()) : Eigen::Matrix3d::Zero());
     }
   }
   // global indexing of cells and gathered far-field sources
@@ -141,18 +192,27 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
   MPI_Allreduce(&nlocal, &ncells, 1, MPI_INT, MPI_SUM, comm_);
   cells.first_global = first;
   Points y_local(0, 3), n_local(0, 3), q_local(0, 3), own_local(0, 3);
+  Points completion_local(0, 3);  // per rigid body: centroid, force, torque (three rows)
   {
-    std::vector<Points> ys, ns, qs, os, ws;
+    std::vector<Points> ys, ns, qs, os, cs;
     for (std::size_t i = 0; i < nc; ++i) {
-      const Points fq = quadrature::to_points(tq_.synthesize(sh::resample(f[i], d_.q_smooth)));
+      Points fq = quadrature::to_points(tq_.synthesize(sh::resample(f[i], d_.q_smooth)));
+      if (bodies[i].rigid) fq.setZero();  // a rigid body carries no membrane load
       ys.push_back(cells.src[i].x);
       ns.push_back(cells.src[i].n);
       qs.push_back(quadrature::weighted(fq, cells.src[i].w));
       Points o(cells.src[i].x.rows(), 3);
       o.col(0).setConstant(first + int(i));
-      o.col(1).setConstant(lambda[i]);
+      o.col(1).setConstant(cells.c[i]);
       o.col(2) = cells.src[i].w;
       os.push_back(o);
+      if (bodies[i].rigid && (bodies[i].force.norm() > 0 || bodies[i].torque.norm() > 0)) {
+        Points c(3, 3);
+        c.row(0) = cells.centroid[i].transpose();
+        c.row(1) = bodies[i].force.transpose();
+        c.row(2) = bodies[i].torque.transpose();
+        cs.push_back(c);
+      }
     }
     auto stack = [](const std::vector<Points>& parts) {
       Eigen::Index n = 0;
@@ -169,27 +229,32 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     n_local = stack(ns);
     q_local = stack(qs);
     own_local = stack(os);
+    completion_local = stack(cs);
   }
   cells.y_all = allgather_rows(y_local, comm_);
   cells.n_all = allgather_rows(n_local, comm_);
   const Points q_all = allgather_rows(q_local, comm_);
   const Points own_all = allgather_rows(own_local, comm_);
+  const Points completion_all = allgather_rows(completion_local, comm_);
   cells.owner_all.resize(own_all.rows());
   cells.w_all = own_all.col(2);
-  cells.lambda_all.assign(ncells, 1.0);
+  cells.c_all.assign(ncells, 0.0);
   for (Eigen::Index s = 0; s < own_all.rows(); ++s) {
     cells.owner_all[s] = int(own_all(s, 0));
-    cells.lambda_all[cells.owner_all[s]] = own_all(s, 1);
+    cells.c_all[cells.owner_all[s]] = own_all(s, 1);
   }
+  for (Eigen::Index r = 0; r < completion_all.rows(); r += 3)
+    require(completion_all.row(r + 2).norm() == 0.0 || !kernel_.has_regular_part(),
+            "a prescribed torque needs the rotlet of the domain; only free space provides it (set the torque to zero)");
 
-  // right-hand side: u_inf + single layers
+  // right-hand side: u_inf + single layers + completion flows of rigid bodies with prescribed F, L
   std::vector<Points> rhs(nc);
   for (std::size_t i = 0; i < nc; ++i) {
     const int gi = first + int(i);
     const Points xt = quadrature::to_points(cells.on_p[i].position());
     Points u(xt.rows(), 3);
     for (Eigen::Index t = 0; t < xt.rows(); ++t) u.row(t) = flow_(xt.row(t).transpose()).transpose();
-    {
+    if (!bodies[i].rigid) {
       log::Scope scope(log::event("QuadSingular"));
       u += singular_.single_layer(cells.on_p[i], f[i]);
     }
@@ -199,11 +264,21 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
       if (gj != gi) kernel_.stokeslet(xt, cells.y_all(rows, Eigen::all), q_all(rows, Eigen::all), acc);
       if (kernel_.has_regular_part()) kernel_.regular_stokeslet(xt, cells.y_all(rows, Eigen::all), q_all(rows, Eigen::all), acc);
     });
+    for (Eigen::Index r = 0; r < completion_all.rows(); r += 3) {
+      const Points xc = completion_all.row(r), F = completion_all.row(r + 1);
+      kernel_.stokeslet(xt, xc, F, acc);
+      const Eigen::Vector3d L = completion_all.row(r + 2).transpose();
+      if (L.norm() > 0)
+        for (Eigen::Index t = 0; t < xt.rows(); ++t) {
+          const Eigen::Vector3d d = xt.row(t).transpose() - xc.row(0).transpose();
+          acc.row(t) += L.cross(d).transpose() / std::pow(d.norm(), 3);  // rotlet (free space)
+        }
+    }
     rhs[i] = u + acc * inv8pi;
   }
 
   bool any_contrast = false;
-  for (double l : cells.lambda_all) any_contrast = any_contrast || (l != 1.0);
+  for (double c : cells.c_all) any_contrast = any_contrast || (c != 0.0);
   iterations_ = 0;
   if (!any_contrast) return rhs;  // explicit: no linear solve
 
@@ -221,7 +296,8 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
   check(MatCreateVecs(A, &sol, &b));
   PetscScalar* ba = nullptr;
   check(VecGetArray(b, &ba));
-  for (std::size_t i = 0; i < nc; ++i) Eigen::Map<Points>(ba + i * 3 * cells.npts_p, cells.npts_p, 3) = rhs[i];
+  for (std::size_t i = 0; i < nc; ++i)  // rigid rows carry -b (see mult)
+    Eigen::Map<Points>(ba + i * 3 * cells.npts_p, cells.npts_p, 3) = bodies[i].rigid ? Points(-rhs[i]) : rhs[i];
   check(VecRestoreArray(b, &ba));
   check(VecCopy(b, sol));  // initial guess: the lambda = 1 velocity
   check(KSPCreate(comm_, &ksp));
@@ -245,7 +321,10 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
   std::vector<Points> u(nc);
   const PetscScalar* sa = nullptr;
   check(VecGetArrayRead(sol, &sa));
-  for (std::size_t i = 0; i < nc; ++i) u[i] = Eigen::Map<const Points>(sa + i * 3 * cells.npts_p, cells.npts_p, 3);
+  for (std::size_t i = 0; i < nc; ++i) {
+    u[i] = Eigen::Map<const Points>(sa + i * 3 * cells.npts_p, cells.npts_p, 3);
+    if (bodies[i].rigid) u[i] = -rigid_projection(cells, i, u[i]);  // the particle's rigid motion
+  }
   check(VecRestoreArrayRead(sol, &sa));
   KSPDestroy(&ksp);
   VecDestroy(&b);

@@ -30,7 +30,7 @@ DropResult run_drop(double Ca, double lambda, int p, double dt, double T) {
   const sh::ShVector x0 = surface::shapes::sphere(p);
   cells[0].membrane = std::make_unique<membrane::Membrane>(x0, 2 * p);
   cells[0].membrane->add(std::make_unique<membrane::SurfaceTensionLaw>(1.0 / Ca));
-  cells[0].lambda = lambda;
+  cells[0].body = solver::Body::fluid(lambda);
   solver::CellModel model(vs, std::move(cells));
   std::vector<sh::ShVector> x{x0};
   int its = 0;

@@ -30,7 +30,7 @@ TEST_CASE("GMRES iterations stay bounded as p grows (lambda = 5 and 0.2)", "[sol
       d.q_smooth = d.q_singular = 2 * p;
       solver::VelocitySolver vs(kernel, {1.0}, d, PETSC_COMM_SELF);
       const sh::ShVector x = shapes::smoothly_deformed(shapes::capsule_reference(p, 0.98), 0.1);
-      vs.solve({x}, {tension_load(x, 2.0)}, {lambda});
+      vs.solve({x}, {tension_load(x, 2.0)}, std::vector<double>{lambda});
       its.push_back(vs.last_iterations());
     }
     INFO("lambda = " << lambda << ": iterations " << its[0] << ", " << its[1] << ", " << its[2]);
@@ -54,26 +54,31 @@ TEST_CASE("Velocities do not depend on the number of ranks", "[solver][parallel]
       shapes::transformed(shapes::smoothly_deformed(shapes::sphere(p), 0.05), Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.2, 0, -1.5)),
       shapes::transformed(shapes::smoothly_deformed(shapes::sphere(p), 0.08), Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.2, 0.1, 1.5))};
   const std::vector<sh::ShVector> f = {tension_load(x[0], 3.0), tension_load(x[1], 2.0)};
-  for (const std::vector<double>& lambda : {std::vector<double>{1.0, 1.0}, std::vector<double>{4.0, 0.5}}) {
+  using solver::Body;
+  for (const std::vector<Body>& bodies : {std::vector<Body>{Body::fluid(), Body::fluid()},
+                                          std::vector<Body>{Body::fluid(4.0), Body::fluid(0.5)},
+                                          std::vector<Body>{Body::rigid_particle(), Body::fluid(0.5)}}) {
+    const bool explicit_case = !bodies[0].rigid && bodies[0].lambda == 1.0 && bodies[1].lambda == 1.0;
     solver::VelocitySolver serial(kernel, {1.0}, d, PETSC_COMM_SELF);
-    const std::vector<kernels::Points> ref = serial.solve(x, f, lambda);
+    const std::vector<kernels::Points> ref = serial.solve(x, f, bodies);
     // distributed: cell c on rank c % size
     std::vector<sh::ShVector> xl, fl;
-    std::vector<double> ll;
+    std::vector<Body> ll;
     std::vector<int> mine;
     for (int c = 0; c < 2; ++c)
       if (c % size == rank) {
         xl.push_back(x[c]);
         fl.push_back(f[c]);
-        ll.push_back(lambda[c]);
+        ll.push_back(bodies[c]);
         mine.push_back(c);
       }
     solver::VelocitySolver par(kernel, {1.0}, d, PETSC_COMM_WORLD);
     const std::vector<kernels::Points> u = par.solve(xl, fl, ll);
     for (std::size_t k = 0; k < mine.size(); ++k) {
       const double err = (u[k] - ref[mine[k]]).cwiseAbs().maxCoeff();
-      INFO("lambda = (" << lambda[0] << ", " << lambda[1] << "), cell " << mine[k] << ", rank " << rank << ": " << err);
-      if (lambda[0] == 1.0 && lambda[1] == 1.0) CHECK(err == 0.0);
+      INFO("body 0 " << (bodies[0].rigid ? "rigid" : "fluid") << ", lambda = (" << bodies[0].lambda << ", "
+                     << bodies[1].lambda << "), cell " << mine[k] << ", rank " << rank << ": " << err);
+      if (explicit_case) CHECK(err == 0.0);
       else CHECK(err < 1e-9);
     }
   }

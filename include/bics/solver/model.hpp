@@ -11,8 +11,8 @@
 namespace bics::solver {
 
 struct CellSpec {
-  std::unique_ptr<membrane::Membrane> membrane;  // null: no membrane load (passive interface)
-  double lambda = 1.0;                            // viscosity ratio mu_in/mu
+  std::unique_ptr<membrane::Membrane> membrane;  // null: no membrane load (clean interface, rigid body)
+  Body body;                                      // fluid (viscosity ratio) or rigid
 };
 
 class CellModel {

@@ -9,9 +9,14 @@
 // cells: smooth quadrature on their upsampled grids; a kernel's regular remainder (walls): smooth
 // quadrature for all cells, the own one included.
 //
-// If every lambda is 1 the velocity is an explicit integral: no linear solve, no GMRES. Otherwise
-// the second-kind system is solved matrix-free with PETSc GMRES (KSP prefix "bics_": -bics_ksp_monitor,
-// -bics_ksp_rtol, ...). Cells are owned by MPI ranks (each rank passes its own); the far-field
+// Rigid particles (Power & Miranda 1987, completed double layer): the flow of particle r is a double
+// layer of density psi_r plus a Stokeslet and a rotlet at its centroid carrying its prescribed force F
+// and torque L (zero for free particles); it moves with the rigid motion -P[psi_r], P the L2 projection
+// onto rigid motions, and psi_r solves (1/2 + K + P) psi_r + (other bodies' layers) = -(u_inf + ...).
+//
+// If every lambda is 1 and no body is rigid, the velocity is an explicit integral: no linear solve, no
+// GMRES. Otherwise the second-kind system is solved matrix-free with PETSc GMRES (KSP prefix "bics_":
+// -bics_ksp_monitor, -bics_ksp_rtol, ...). Cells are owned by MPI ranks (each rank passes its own); the far-field
 // sources are exchanged with MPI_Allgatherv, so the results do not depend on the number of ranks.
 #include <petscksp.h>
 
@@ -32,6 +37,17 @@ struct ShearFlow {
   Eigen::Vector3d operator()(const Eigen::Vector3d& x) const { return {0.0, 0.0, rate * x[0]}; }
 };
 
+/// What kind of body a cell is, and its parameters in the velocity solve.
+struct Body {
+  double lambda = 1.0;  // viscosity ratio (fluid bodies)
+  bool rigid = false;   // rigid particle: no membrane load, moves rigidly
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();  // prescribed (rigid)
+  static Body fluid(double lambda = 1.0) { return Body{lambda, false, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}; }
+  static Body rigid_particle(const Eigen::Vector3d& F = Eigen::Vector3d::Zero(), const Eigen::Vector3d& L = Eigen::Vector3d::Zero()) {
+    return Body{1.0, true, F, L};
+  }
+};
+
 struct Discretization {
   int p = 12;            // order of the cell surfaces and densities
   int q_smooth = 24;     // order of the upsampled grid for the far field (other cells, regular parts)
@@ -47,12 +63,15 @@ class VelocitySolver {
   VelocitySolver(const VelocitySolver&) = delete;
   VelocitySolver& operator=(const VelocitySolver&) = delete;
 
-  /// Velocities at the order-p grid points of this rank's cells (shapes x, loads f of order p,
-  /// viscosity ratios lambda).
+  /// Velocities at the order-p grid points of this rank's cells (shapes x, loads f of order p; the
+  /// loads of rigid bodies are ignored).
+  std::vector<Points> solve(const std::vector<sh::ShVector>& x, const std::vector<sh::ShVector>& f,
+                            const std::vector<Body>& bodies);
+  /// The same for fluid bodies given by their viscosity ratios.
   std::vector<Points> solve(const std::vector<sh::ShVector>& x, const std::vector<sh::ShVector>& f,
                             const std::vector<double>& lambda);
 
-  /// GMRES iterations of the last solve (0 when every lambda is 1).
+  /// GMRES iterations of the last solve (0 when every lambda is 1 and nothing is rigid).
   int last_iterations() const { return iterations_; }
   const Discretization& discretization() const { return d_; }
 
@@ -61,6 +80,8 @@ class VelocitySolver {
   // y += the double-layer part of the operator for densities u (grid values, local cells)
   void apply_double_layer(const Cells& cells, const std::vector<Points>& u, std::vector<Points>& out) const;
   static PetscErrorCode mult(Mat A, Vec x, Vec y);
+  // the L2 projection of a density on cell i onto rigid motions, at its grid points
+  Points rigid_projection(const Cells& cells, std::size_t i, const Points& psi) const;
 
   const kernels::Kernel& kernel_;
   ShearFlow flow_;
