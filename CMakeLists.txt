@@ -63,6 +63,7 @@ add_library(bics_core
   src/quadrature/singular.cpp
   src/solver/velocity.cpp
   src/solver/model.cpp
+  src/solver/simulation.cpp
   src/diagnostics/shape.cpp
 )
 target_include_directories(bics_core PUBLIC

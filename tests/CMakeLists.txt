@@ -16,6 +16,7 @@ add_executable(bics_tests
   solver/test_capsule.cpp
   solver/test_integrators.cpp
   solver/test_rigid.cpp
+  solver/test_simulation.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)

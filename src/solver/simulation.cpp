@@ -1,0 +1,81 @@
+#include "bics/solver/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "bics/util/error.hpp"
+
+namespace bics::solver {
+
+Simulation::Simulation(CellModel& model, std::vector<sh::ShVector> x0, SimulationOptions o)
+    : model_(model), x_(std::move(x0)), o_(std::move(o)), adaptive_(o_.adaptive), tp_(x_.at(0)[0].p), dt_(o_.dt) {
+  require(o_.dt > 0, "time step dt must be positive");
+  require(x_.size() == model.size(), "simulation: one initial shape per cell");
+  for (const auto& x : x_) {
+    const surface::Surface s(tp_, x);
+    V0_.push_back(s.volume());
+    A0_.push_back(s.area());
+  }
+  drift_.assign(x_.size(), Drift{0, 0, false});
+}
+
+void Simulation::step(double until) {
+  const Rhs rhs = [&](double, const std::vector<sh::ShVector>& y) { return model_.velocity(y); };
+  switch (o_.stepper) {
+    case SimulationOptions::Stepper::Heun2: rk_step(RkScheme::Heun2, rhs, t_, dt_, x_); last_dt_ = dt_; break;
+    case SimulationOptions::Stepper::Classic4: rk_step(RkScheme::Classic4, rhs, t_, dt_, x_); last_dt_ = dt_; break;
+    case SimulationOptions::Stepper::Adaptive23: {
+      for (;;) {
+        const double tried = std::min(dt_, std::max(until - t_, o_.adaptive.dt_min));
+        const StepReport r = adaptive_.step(rhs, t_, tried, x_);
+        dt_ = r.dt_next;
+        if (r.accepted) {
+          last_dt_ = tried;
+          break;
+        }
+        if (tried <= o_.adaptive.dt_min * (1 + 1e-12))
+          throw Error("adaptive time stepping: the step fell to dt_min at t = " + std::to_string(t_) +
+                      "; the run is unstable or too stiff for explicit steps");
+      }
+      break;
+    }
+  }
+  t_ += last_dt_;
+  ++steps_;
+  if (o_.filter)
+    for (auto& x : x_)
+      for (auto& c : x) c.filter([&](int l) { return o_.filter(l, c.p); });
+  check_conservation();
+}
+
+void Simulation::check_conservation() {
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    surface::Surface s(tp_, x_[i]);
+    double V = s.volume();
+    if (!std::isfinite(V) || !std::isfinite(s.area()))
+      throw Error("cell " + std::to_string(i) + " became non-finite at t = " + std::to_string(t_) +
+                  " (step " + std::to_string(steps_) + "); reduce dt or raise p");
+    drift_[i].corrected = false;
+    if (o_.volume_correction_above > 0 && std::abs(V / V0_[i] - 1) > o_.volume_correction_above) {
+      // uniform normal displacement h with A h = V0 - V (first order), applied to the coefficients
+      const double h = (V0_[i] - V) / s.area();
+      sh::GridVector n = s.normal();
+      for (int c = 0; c < 3; ++c) n[c] *= h;
+      const sh::ShVector dn = tp_.analyze(n);
+      for (int c = 0; c < 3; ++c) x_[i][c].c += dn[c].c;
+      const double Vnew = surface::Surface(tp_, x_[i]).volume();
+      std::ostringstream msg;
+      msg.precision(3);
+      msg << "t = " << t_ << ": cell " << i << " volume corrected, error " << std::scientific << V / V0_[i] - 1 << " -> "
+          << Vnew / V0_[i] - 1 << " (normal shift " << h << ")";
+      log_.push_back(msg.str());
+      drift_[i].corrected = true;
+      s = surface::Surface(tp_, x_[i]);
+      V = Vnew;
+    }
+    drift_[i].volume_error = V / V0_[i] - 1;
+    drift_[i].area_error = s.area() / A0_[i] - 1;
+  }
+}
+
+}  // namespace bics::solver

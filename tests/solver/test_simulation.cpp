@@ -1,0 +1,86 @@
+// The run loop: conservation logged every step, the volume correction applied and logged only when
+// asked for, filters, and the adaptive stepper against fixed steps.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "bics/diagnostics/shape.hpp"
+#include "bics/solver/simulation.hpp"
+#include "bics/surface/shapes.hpp"
+
+using namespace bics;
+
+namespace {
+struct DropSetup {
+  kernels::FreeSpaceKernel kernel;
+  solver::VelocitySolver vs;
+  solver::CellModel model;
+  static solver::Discretization disc(int p) {
+    solver::Discretization d;
+    d.p = p;
+    d.q_smooth = d.q_singular = 2 * p;
+    return d;
+  }
+  static std::vector<solver::CellSpec> drop(int p, double Ca) {
+    std::vector<solver::CellSpec> cells(1);
+    cells[0].membrane = std::make_unique<membrane::Membrane>(surface::shapes::sphere(p), 2 * p);
+    cells[0].membrane->add(std::make_unique<membrane::SurfaceTensionLaw>(1.0 / Ca));
+    return cells;
+  }
+  DropSetup(int p, double Ca) : vs(kernel, {1.0}, disc(p), PETSC_COMM_SELF), model(vs, drop(p, Ca)) {}
+};
+}  // namespace
+
+TEST_CASE("Simulation logs volume and area drift every step; correction only when asked, and logged", "[solver]") {
+  const int p = 8;
+  DropSetup setup(p, 0.05);
+  solver::SimulationOptions o;
+  o.stepper = solver::SimulationOptions::Stepper::Classic4;
+  o.dt = 0.005;
+  solver::Simulation sim(setup.model, {surface::shapes::sphere(p)}, o);
+  for (int s = 0; s < 10; ++s) sim.step();
+  CHECK(sim.steps() == 10);
+  CHECK(sim.time() == Approx(0.05));
+  CHECK(std::abs(sim.drift()[0].volume_error) < 1e-6);
+  CHECK(sim.drift()[0].area_error > 1e-4);  // the drop deforms: area grows
+  CHECK(sim.log().empty());
+
+  // a threshold below the natural drift triggers the correction, which reduces the error
+  solver::SimulationOptions oc = o;
+  oc.volume_correction_above = 1e-13;
+  solver::Simulation simc(setup.model, {surface::shapes::sphere(p)}, oc);
+  for (int s = 0; s < 10; ++s) simc.step();
+  REQUIRE_FALSE(simc.log().empty());
+  CHECK_THAT(simc.log()[0], Catch::Contains("volume corrected"));
+  CHECK(std::abs(simc.drift()[0].volume_error) < std::abs(sim.drift()[0].volume_error));
+}
+
+TEST_CASE("Simulation: a filter acts on every step; the adaptive stepper agrees with fixed steps", "[solver]") {
+  const int p = 8;
+  DropSetup setup(p, 0.05);
+  solver::SimulationOptions o;
+  o.stepper = solver::SimulationOptions::Stepper::Heun2;
+  o.dt = 0.004;
+  o.filter = [](int l, int) { return l <= 6 ? 1.0 : 0.0; };
+  solver::Simulation filtered(setup.model, {surface::shapes::sphere(p)}, o);
+  for (int s = 0; s < 5; ++s) filtered.step();
+  CHECK(filtered.shapes()[0][2].degree_norm(7) == 0.0);
+  CHECK(filtered.shapes()[0][2].degree_norm(2) > 0.0);
+
+  solver::SimulationOptions fixed;
+  fixed.stepper = solver::SimulationOptions::Stepper::Classic4;
+  fixed.dt = 0.002;
+  solver::SimulationOptions adapt;
+  adapt.stepper = solver::SimulationOptions::Stepper::Adaptive23;
+  adapt.dt = 0.001;
+  adapt.adaptive.rtol = 1e-6;
+  adapt.adaptive.atol = 1e-8;
+  solver::Simulation a(setup.model, {surface::shapes::sphere(p)}, fixed), b(setup.model, {surface::shapes::sphere(p)}, adapt);
+  while (a.time() < 0.1 - 1e-12) a.step();
+  while (b.time() < 0.1 - 1e-12) b.step(0.1);
+  sh::ShTransform tp(p);
+  const double Da = diagnostics::taylor_deformation(surface::Surface(tp, a.shapes()[0])).D;
+  const double Db = diagnostics::taylor_deformation(surface::Surface(tp, b.shapes()[0])).D;
+  INFO("D fixed " << Da << " at t = " << a.time() << ", adaptive " << Db << " at t = " << b.time() << " in " << b.steps() << " steps");
+  CHECK(b.time() == Approx(0.1).epsilon(1e-12));  // landed on the requested time
+  CHECK(std::abs(Da - Db) < 1e-5);
+}
