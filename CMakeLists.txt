@@ -55,12 +55,14 @@ add_library(bics_core
   src/sh/rotation.cpp
   src/surface/surface.cpp
   src/surface/shapes.cpp
+  src/surface/closest_point.cpp
   src/membrane/laws.cpp
   src/membrane/membrane.cpp
   src/membrane/seed.cpp
   src/kernels/free_space.cpp
   src/quadrature/sources.cpp
   src/quadrature/singular.cpp
+  src/quadrature/near.cpp
   src/solver/velocity.cpp
   src/solver/model.cpp
   src/solver/simulation.cpp

@@ -8,9 +8,11 @@ add_executable(bics_tests
   surface/test_geometry.cpp
   surface/test_shapes.cpp
   surface/test_parallel.cpp
+  surface/test_closest_point.cpp
   membrane/test_consistency.cpp
   membrane/test_analytic.cpp
   quadrature/test_singular.cpp
+  quadrature/test_near.cpp
   solver/test_velocity.cpp
   solver/test_drop.cpp
   solver/test_capsule.cpp

@@ -109,4 +109,55 @@ Points SingularQuadrature::double_layer(const surface::Surface& s, const sh::ShV
   return u;
 }
 
+namespace {
+// Samples of the fields at the points R y of the rotated quadrature grid, R = pole_to(theta, phi).
+std::vector<std::vector<double>> rotated_samples(const sh::ShGrid& quad, const std::vector<const sh::ShCoeffs*>& fields,
+                                                 double theta, double phi) {
+  const Eigen::Matrix3d R = sh::pole_to(theta, phi);
+  std::vector<std::vector<double>> out(quad.size());
+  for (int i = 0; i < quad.nlat(); ++i)
+    for (int k = 0; k < quad.nlon(); ++k) {
+      const Eigen::Vector3d y(quad.sin_theta(i) * std::cos(quad.phi(k)), quad.sin_theta(i) * std::sin(quad.phi(k)),
+                              quad.cos_theta(i));
+      double t, f;
+      sh::to_spherical(R * y, t, f);
+      sh::evaluate(fields, t, f, out[i * quad.nlon() + k]);
+    }
+  return out;
+}
+}  // namespace
+
+Eigen::Vector3d SingularQuadrature::single_layer_at(const sh::ShVector& x, const sh::ShCoeffs& J, const sh::ShVector& f,
+                                                    double theta, double phi) const {
+  const auto r = rotated_samples(quad_, {&x[0], &x[1], &x[2], &f[0], &f[1], &f[2], &J}, theta, phi);
+  std::vector<double> x0;
+  sh::evaluate({&x[0], &x[1], &x[2]}, theta, phi, x0);
+  Points y(quad_.size(), 3), q(quad_.size(), 3);
+  for (int j = 0; j < quad_.size(); ++j) {
+    const double w = r[j][6] * wq_[j / quad_.nlon()];
+    for (int c = 0; c < 3; ++c) {
+      y(j, c) = r[j][c];
+      q(j, c) = r[j][3 + c] * w;
+    }
+  }
+  return kernels::stokeslet_sum({x0[0], x0[1], x0[2]}, y, q) / (8.0 * std::numbers::pi);
+}
+
+Eigen::Vector3d SingularQuadrature::double_layer_at(const sh::ShVector& x, const sh::ShVector& N, const sh::ShVector& u,
+                                                    double theta, double phi) const {
+  const auto r = rotated_samples(quad_, {&x[0], &x[1], &x[2], &u[0], &u[1], &u[2], &N[0], &N[1], &N[2]}, theta, phi);
+  std::vector<double> x0;
+  sh::evaluate({&x[0], &x[1], &x[2]}, theta, phi, x0);
+  Points y(quad_.size(), 3), m(quad_.size(), 3), n(quad_.size(), 3);
+  for (int j = 0; j < quad_.size(); ++j) {
+    const double w = wq_[j / quad_.nlon()];
+    for (int c = 0; c < 3; ++c) {
+      y(j, c) = r[j][c];
+      m(j, c) = r[j][3 + c] * w;
+      n(j, c) = r[j][6 + c];
+    }
+  }
+  return kernels::stresslet_sum({x0[0], x0[1], x0[2]}, y, n, m) / (8.0 * std::numbers::pi);
+}
+
 }  // namespace bics::quadrature

@@ -174,6 +174,52 @@ Eigen::Vector3d evaluate(const ShVector& c, double theta, double phi) {
   return {evaluate(c[0], theta, phi), evaluate(c[1], theta, phi), evaluate(c[2], theta, phi)};
 }
 
+void evaluate(const std::vector<const ShCoeffs*>& fields, double theta, double phi, std::vector<double>& out) {
+  out.assign(fields.size(), 0.0);
+  if (fields.empty()) return;
+  const int p = fields[0]->p;
+  for (const ShCoeffs* f : fields) require(f->p == p, "evaluate: all fields must have one order");
+  std::vector<double> P;
+  legendre_table(p, theta, P);
+  for (int m = 0; m <= p; ++m) {
+    const std::complex<double> e = std::polar(m == 0 ? 1.0 : 2.0, m * phi);
+    const int j0 = lm_index(p, m, m), n = p + 1 - m;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const std::complex<double>* c = fields[k]->c.data() + j0;
+      std::complex<double> s = 0.0;
+      for (int j = 0; j < n; ++j) s += c[j] * P[j0 + j];
+      out[k] += (s * e).real();
+    }
+  }
+}
+
+PointDerivatives evaluate_derivatives(const ShVector& c, double theta, double phi) {
+  const int p = c[0].p;
+  std::vector<double> P, dP, d2P;
+  legendre_table(p, theta, P, &dP, &d2P);
+  PointDerivatives d;
+  d.x = d.x_t = d.x_p = d.x_tt = d.x_tp = d.x_pp = Eigen::Vector3d::Zero();
+  for (int m = 0; m <= p; ++m) {
+    const std::complex<double> e = std::polar(m == 0 ? 1.0 : 2.0, m * phi), im(0.0, m);
+    for (int k = 0; k < 3; ++k) {
+      std::complex<double> s0 = 0.0, s1 = 0.0, s2 = 0.0;
+      for (int l = m; l <= p; ++l) {
+        const int j = lm_index(p, l, m);
+        s0 += c[k].c[j] * P[j];
+        s1 += c[k].c[j] * dP[j];
+        s2 += c[k].c[j] * d2P[j];
+      }
+      d.x[k] += (s0 * e).real();
+      d.x_t[k] += (s1 * e).real();
+      d.x_tt[k] += (s2 * e).real();
+      d.x_p[k] += (im * s0 * e).real();
+      d.x_tp[k] += (im * s1 * e).real();
+      d.x_pp[k] += (im * im * s0 * e).real();
+    }
+  }
+  return d;
+}
+
 void to_spherical(const Eigen::Vector3d& v, double& theta, double& phi) {
   const double rho = std::hypot(v.x(), v.y());
   theta = std::atan2(rho, v.z());

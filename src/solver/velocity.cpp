@@ -89,8 +89,10 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
     const Points xt = quadrature::to_points(cells.on_p[i].position());
     for_each_source_block(cells.owner_all, [&](int gj, auto rows) {
       if (cells.c_all[gj] == 0.0) return;
+      // other bodies: the whole kernel; the own body: only its regular remainder (the singular
+      // free-space part is the rotated quadrature above)
       if (gj != gi) kernel_.stresslet(xt, cells.y_all(rows, Eigen::all), cells.n_all(rows, Eigen::all), m_all(rows, Eigen::all), acc);
-      if (kernel_.has_regular_part())
+      else if (kernel_.has_regular_part())
         kernel_.regular_stresslet(xt, cells.y_all(rows, Eigen::all), cells.n_all(rows, Eigen::all), m_all(rows, Eigen::all), acc);
     });
     out[i] += acc * inv8pi;
@@ -262,7 +264,7 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     Points acc = Points::Zero(xt.rows(), 3);
     for_each_source_block(cells.owner_all, [&](int gj, auto rows) {
       if (gj != gi) kernel_.stokeslet(xt, cells.y_all(rows, Eigen::all), q_all(rows, Eigen::all), acc);
-      if (kernel_.has_regular_part()) kernel_.regular_stokeslet(xt, cells.y_all(rows, Eigen::all), q_all(rows, Eigen::all), acc);
+      else if (kernel_.has_regular_part()) kernel_.regular_stokeslet(xt, cells.y_all(rows, Eigen::all), q_all(rows, Eigen::all), acc);
     });
     for (Eigen::Index r = 0; r < completion_all.rows(); r += 3) {
       const Points xc = completion_all.row(r), F = completion_all.row(r + 1);

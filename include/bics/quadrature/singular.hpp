@@ -38,6 +38,15 @@ class SingularQuadrature {
   /// (1/8 pi) PV int T(y, x_t) : u(y) n(y) dA_y at every grid point of the order-p grid.
   Points double_layer(const surface::Surface& s, const sh::ShVector& u) const;
 
+  /// The same at one arbitrary parameter point (theta, phi) of the surface with coefficients x,
+  /// area element J (coefficients of order p) and density f: for near-singular evaluation.
+  /// O(q^2 p^2) per point.
+  Eigen::Vector3d single_layer_at(const sh::ShVector& x, const sh::ShCoeffs& J, const sh::ShVector& f, double theta,
+                                  double phi) const;
+  /// (1/8 pi) PV int T(y, x0) : u(y) N(y) dOmega_y at one parameter point; N = n J (order p).
+  Eigen::Vector3d double_layer_at(const sh::ShVector& x, const sh::ShVector& N, const sh::ShVector& u, double theta,
+                                  double phi) const;
+
   /// Rotated-frame weights of latitude i (per point of that latitude ring).
   double weight(int i) const { return wq_[i]; }
 

@@ -73,6 +73,15 @@ class ShTransform {
 double evaluate(const ShCoeffs& c, double theta, double phi);
 Eigen::Vector3d evaluate(const ShVector& c, double theta, double phi);
 
+/// Several fields at one point with one Legendre table: out[k] = fields[k](theta, phi).
+void evaluate(const std::vector<const ShCoeffs*>& fields, double theta, double phi, std::vector<double>& out);
+
+/// A vector field and its first and second parameter derivatives at one point.
+struct PointDerivatives {
+  Eigen::Vector3d x, x_t, x_p, x_tt, x_tp, x_pp;
+};
+PointDerivatives evaluate_derivatives(const ShVector& c, double theta, double phi);
+
 /// Spherical angles (theta in [0, pi], phi in [0, 2 pi)) of a nonzero vector.
 void to_spherical(const Eigen::Vector3d& v, double& theta, double& phi);
 

@@ -5,9 +5,9 @@
 //                            + sum_j (1 - lambda_j)/(8 pi) PV int T(y, x0) : u_j(y) n(y) dA_y,
 //
 // with f the load the membrane puts on the fluid (f = -(sigma_out - sigma_in) n, the negative of
-// the traction jump), mu = 1. Self-interaction: singular quadrature of the free-space part; other
-// cells: smooth quadrature on their upsampled grids; a kernel's regular remainder (walls): smooth
-// quadrature for all cells, the own one included.
+// the traction jump), mu = 1. Self-interaction: singular quadrature of the free-space part plus the
+// smooth quadrature of the kernel's regular remainder (walls), if any; other cells: the whole kernel
+// by smooth quadrature on their upsampled grids.
 //
 // Rigid particles (Power & Miranda 1987, completed double layer): the flow of particle r is a double
 // layer of density psi_r plus a Stokeslet and a rotlet at its centroid carrying its prescribed force F

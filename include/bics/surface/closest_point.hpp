@@ -1,0 +1,26 @@
+#pragma once
+// The point of a spherical-harmonic surface closest to a given point in space.
+#include <Eigen/Core>
+
+#include "bics/sh/coeffs.hpp"
+
+namespace bics::surface {
+
+struct ClosestPoint {
+  double theta, phi;      // parameters of the closest point
+  Eigen::Vector3d x, n;   // the point and the unit outward normal there
+  double distance;        // signed: > 0 outside (along n), < 0 inside
+  bool converged;
+};
+
+/// Newton's method on |x(theta, phi) - t|^2 from the initial parameters (theta0, phi0), e.g. the
+/// nearest grid point. Within 0.6 rad of a pole the search runs on the surface reparametrized by a
+/// quarter turn about y, where the parametrization is regular. rotated: the coefficients of
+/// x(Ry(pi/2) y), order of x (see rotate_for_closest_point); computed on demand when null.
+ClosestPoint closest_point(const sh::ShVector& x, const Eigen::Vector3d& t, double theta0, double phi0,
+                           const sh::ShVector* rotated = nullptr);
+
+/// The coefficients of x(Ry(pi/2) y) used by closest_point near the poles.
+sh::ShVector rotate_for_closest_point(const sh::ShVector& x);
+
+}  // namespace bics::surface

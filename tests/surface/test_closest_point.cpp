@@ -1,0 +1,42 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "bics/surface/closest_point.hpp"
+#include "bics/surface/shapes.hpp"
+#include "bics/surface/surface.hpp"
+
+using namespace bics;
+
+TEST_CASE("Closest point on a surface: foot of the normal, poles included", "[surface]") {
+  const int p = 12;
+  const sh::ShVector x = surface::shapes::smoothly_deformed(surface::shapes::ellipsoid(p, 1.0, 0.8, 0.6), 0.1);
+  const sh::ShVector xr = surface::rotate_for_closest_point(x);
+  sh::ShTransform tr(2 * p);
+  const surface::Surface s(tr, x);
+  std::mt19937 gen(5);
+  std::uniform_int_distribution<int> node(0, tr.grid().size() - 1);
+  std::uniform_real_distribution<double> dist(-0.1, 0.3), jitter(-0.05, 0.05);
+  double worst_perp = 0, worst_dist = 0;
+  int failures = 0;
+  for (int k = 0; k < 200; ++k) {
+    // a target off a random grid point, including the pole rows
+    const int j = k < 20 ? (k % 2 ? k : tr.grid().size() - 1 - k) : node(gen);  // first: the pole rows
+    const int i = j / tr.grid().nlon(), c = j % tr.grid().nlon();
+    const Eigen::Vector3d x0(s.position()[0](i, c), s.position()[1](i, c), s.position()[2](i, c));
+    const Eigen::Vector3d n0(s.normal()[0](i, c), s.normal()[1](i, c), s.normal()[2](i, c));
+    const double d = dist(gen);
+    const Eigen::Vector3d t = x0 + d * n0 + Eigen::Vector3d(jitter(gen), jitter(gen), jitter(gen)) * 0.2;
+    const surface::ClosestPoint cp = surface::closest_point(x, t, tr.grid().theta(i), tr.grid().phi(c), &xr);
+    failures += cp.converged ? 0 : 1;
+    worst_perp = std::max(worst_perp, (t - cp.x).cross(cp.n).norm());
+    // no grid point of the fine surface is closer than the closest point
+    double best = 1e300;
+    for (Eigen::Index q = 0; q < s.position()[0].size(); ++q)
+      best = std::min(best, (Eigen::Vector3d(s.position()[0](q), s.position()[1](q), s.position()[2](q)) - t).norm());
+    worst_dist = std::max(worst_dist, std::abs(cp.distance) - best);
+  }
+  CHECK(failures == 0);
+  CHECK(worst_perp < 1e-10);      // t - x* is along the normal
+  CHECK(worst_dist < 1e-12);      // and no sampled surface point is closer
+}
