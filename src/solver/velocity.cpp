@@ -1,6 +1,7 @@
 #include "bics/solver/velocity.hpp"
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "bics/util/error.hpp"
@@ -11,18 +12,60 @@ namespace bics::solver {
 namespace {
 constexpr double inv8pi = 1.0 / (8.0 * std::numbers::pi);
 
-// Concatenate a per-rank block of rows over all ranks (same order on every rank).
+// Concatenate per-rank arrays of doubles over all ranks (same order on every rank).
+std::vector<double> allgather(const double* data, int n, MPI_Comm comm) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  std::vector<int> counts(size), displs(size, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  std::vector<double> all(displs.back() + counts.back());
+  MPI_Allgatherv(data, n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
+  return all;
+}
+
 Points allgather_rows(const Points& local, MPI_Comm comm) {
   int size = 1;
   MPI_Comm_size(comm, &size);
   if (size == 1) return local;
-  int n = int(local.size());
-  std::vector<int> counts(size), displs(size, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  Points all((displs.back() + counts.back()) / 3, 3);
-  MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
-  return all;
+  const std::vector<double> all = allgather(local.data(), int(local.size()), comm);
+  return Eigen::Map<const Points>(all.data(), Eigen::Index(all.size() / 3), 3);
+}
+
+// The coefficient vectors of every cell on every rank, in global order.
+std::vector<sh::ShVector> allgather_coeffs(const std::vector<sh::ShVector>& local, int p, MPI_Comm comm) {
+  const int per = 3 * sh::num_lm(p) * 2;
+  std::vector<double> buf(local.size() * per);
+  for (std::size_t i = 0; i < local.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      std::copy_n(reinterpret_cast<const double*>(local[i][c].c.data()), 2 * sh::num_lm(p), buf.data() + i * per + c * 2 * sh::num_lm(p));
+  const std::vector<double> all = allgather(buf.data(), int(buf.size()), comm);
+  std::vector<sh::ShVector> out(all.size() / per, {sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)});
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      std::copy_n(all.data() + i * per + c * 2 * sh::num_lm(p), 2 * sh::num_lm(p), reinterpret_cast<double*>(out[i][c].c.data()));
+  return out;
+}
+
+// Splits the targets xt into those closer than threshold to the points ys and the rest, and calls
+// far(subset) and near(subset), each returning one row per target of its subset, to fill acc.
+template <class Far, class Near>
+void split_near(const Points& xt, const Points& ys, double threshold, bool enabled, Far&& far, Near&& near, Points& acc) {
+  std::vector<Eigen::Index> in, out;
+  for (Eigen::Index t = 0; t < xt.rows(); ++t) {
+    const double d2 = enabled ? (ys.rowwise() - xt.row(t)).rowwise().squaredNorm().minCoeff() : INFINITY;
+    (d2 < threshold * threshold ? in : out).push_back(t);
+  }
+  if (in.empty()) {
+    acc += far(xt);
+    return;
+  }
+  if (!out.empty()) {
+    const Points r = far(Points(xt(out, Eigen::all)));
+    for (std::size_t k = 0; k < out.size(); ++k) acc.row(out[k]) += r.row(Eigen::Index(k));
+  }
+  const Points r = near(Points(xt(in, Eigen::all)));
+  for (std::size_t k = 0; k < in.size(); ++k) acc.row(in[k]) += r.row(Eigen::Index(k));
 }
 // Calls body(cell, first, count) for each run of consecutive sources owned by one cell.
 template <class Body>
@@ -54,11 +97,19 @@ struct VelocitySolver::Cells {
   int first_global = 0;        // global index of this rank's first cell
   std::vector<double> c_all;  // double-layer coefficient of every global cell
   int npts_p = 0;
+  // near-singular evaluation: every cell's shape and load coefficients, near-zone widths (four
+  // spacings of the upsampled grid), and the near fields, made when first needed
+  std::vector<sh::ShVector> x_all, f_all;
+  std::vector<double> near_zone_all;
+  std::vector<bool> f_zero_all;  // bodies without a single layer (rigid)
+  mutable std::map<int, std::unique_ptr<quadrature::NearField>> near;
 };
 
 VelocitySolver::VelocitySolver(const kernels::Kernel& kernel, ShearFlow flow, Discretization d, MPI_Comm comm)
-    : kernel_(kernel), flow_(flow), d_(d), comm_(comm), tp_(d.p), tq_(d.q_smooth), singular_(d.p, d.q_singular) {
+    : kernel_(kernel), flow_(flow), d_(d), comm_(comm), tp_(d.p), tq_(d.q_smooth),
+      tnear_(d.q_near > 0 ? d.q_near : 4 * d.p), singular_(d.p, d.q_singular) {
   require(d.q_smooth >= d.p, "velocity solver: the upsampled order must be at least p");
+  require(d.q_near == 0 || d.q_near >= d.q_smooth, "velocity solver: the near-field order must be at least q_smooth");
 }
 
 VelocitySolver::~VelocitySolver() = default;
@@ -77,26 +128,51 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
     m_local = std::move(grown);
   }
   const Points m_all = allgather_rows(m_local, comm_);
+  const std::vector<sh::ShVector> uc_all = d_.near_singular ? allgather_coeffs(uc, d_.p, comm_) : std::vector<sh::ShVector>{};
   for (std::size_t i = 0; i < nc; ++i) {
     const int gi = cells.first_global + int(i);
     if (cells.c[i] != 0.0) {
       log::Scope scope(log::event("QuadSingular"));
       out[i] += cells.c[i] * singular_.double_layer(cells.on_p[i], uc[i]);
     }
-    // other cells (and the regular remainder of the own one): smooth rule
     log::Scope scope(log::event("FarField"));
-    Points acc = Points::Zero(out[i].rows(), 3);
+    Points acc = Points::Zero(out[i].rows(), 3), direct = Points::Zero(out[i].rows(), 3);
     const Points xt = quadrature::to_points(cells.on_p[i].position());
     for_each_source_block(cells.owner_all, [&](int gj, auto rows) {
       if (cells.c_all[gj] == 0.0) return;
-      // other bodies: the whole kernel; the own body: only its regular remainder (the singular
-      // free-space part is the rotated quadrature above)
-      if (gj != gi) kernel_.stresslet(xt, cells.y_all(rows, Eigen::all), cells.n_all(rows, Eigen::all), m_all(rows, Eigen::all), acc);
-      else if (kernel_.has_regular_part())
-        kernel_.regular_stresslet(xt, cells.y_all(rows, Eigen::all), cells.n_all(rows, Eigen::all), m_all(rows, Eigen::all), acc);
+      const Points ys = cells.y_all(rows, Eigen::all), ns = cells.n_all(rows, Eigen::all), ms = m_all(rows, Eigen::all);
+      if (gj == gi) {  // the own body: only the kernel's regular remainder (the singular part is above)
+        if (kernel_.has_regular_part()) kernel_.regular_stresslet(xt, ys, ns, ms, acc);
+        return;
+      }
+      split_near(
+          xt, ys, cells.near_zone_all[gj], d_.near_singular,
+          [&](const Points& sub) {
+            Points r = Points::Zero(sub.rows(), 3);
+            kernel_.stresslet(sub, ys, ns, ms, r);
+            return Points(r * inv8pi);
+          },
+          [&](const Points& sub) {
+            Points r = cells.c_all[gj] * near_field(cells, gj).double_layer(uc_all[gj], sub);
+            if (kernel_.has_regular_part()) {
+              Points g = Points::Zero(sub.rows(), 3);
+              kernel_.regular_stresslet(sub, ys, ns, ms, g);
+              r += g * inv8pi;
+            }
+            return r;
+          },
+          direct);
     });
-    out[i] += acc * inv8pi;
+    out[i] += acc * inv8pi + direct;
   }
+}
+
+const quadrature::NearField& VelocitySolver::near_field(const Cells& cells, int gj) const {
+  auto it = cells.near.find(gj);
+  if (it != cells.near.end()) return *it->second;
+  const double delta = quadrature::default_near_zone(surface::Surface(tnear_, cells.x_all[gj]));
+  auto nf = std::make_unique<quadrature::NearField>(singular_, tnear_, cells.x_all[gj], delta);
+  return *cells.near.emplace(gj, std::move(nf)).first->second;
 }
 
 PetscErrorCode VelocitySolver::mult(Mat A, Vec xv, Vec yv) {
@@ -245,6 +321,26 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     cells.owner_all[s] = int(own_all(s, 0));
     cells.c_all[cells.owner_all[s]] = own_all(s, 1);
   }
+  // near-singular data: every cell's coefficients, near-zone widths, zero-load flags
+  near_targets_ = 0;
+  {
+    std::vector<sh::ShVector> fl = f;
+    for (std::size_t i = 0; i < nc; ++i)
+      if (bodies[i].rigid) fl[i] = {sh::ShCoeffs(d_.p), sh::ShCoeffs(d_.p), sh::ShCoeffs(d_.p)};
+    if (d_.near_singular) {
+      cells.x_all = allgather_coeffs(x, d_.p, comm_);
+      cells.f_all = allgather_coeffs(fl, d_.p, comm_);
+    }
+    std::vector<double> area_all(ncells, 0.0);
+    for (Eigen::Index s2 = 0; s2 < own_all.rows(); ++s2) area_all[cells.owner_all[s2]] += own_all(s2, 2);
+    cells.near_zone_all.resize(ncells);
+    for (int j = 0; j < ncells; ++j) cells.near_zone_all[j] = 4.0 * std::sqrt(area_all[j] / tq_.grid().size());
+    std::vector<double> zero_local(nc);
+    for (std::size_t i = 0; i < nc; ++i) zero_local[i] = (bodies[i].rigid ? 1.0 : 0.0);
+    const std::vector<double> zero_all = allgather(zero_local.data(), int(nc), comm_);
+    cells.f_zero_all.assign(ncells, false);
+    for (int j = 0; j < ncells; ++j) cells.f_zero_all[j] = zero_all[j] != 0.0;
+  }
   for (Eigen::Index r = 0; r < completion_all.rows(); r += 3)
     require(completion_all.row(r + 2).norm() == 0.0 || !kernel_.has_regular_part(),
             "a prescribed torque needs the rotlet of the domain; only free space provides it (set the torque to zero)");
@@ -261,10 +357,32 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
       u += singular_.single_layer(cells.on_p[i], f[i]);
     }
     log::Scope scope(log::event("FarField"));
-    Points acc = Points::Zero(xt.rows(), 3);
+    Points acc = Points::Zero(xt.rows(), 3), direct = Points::Zero(xt.rows(), 3);
     for_each_source_block(cells.owner_all, [&](int gj, auto rows) {
-      if (gj != gi) kernel_.stokeslet(xt, cells.y_all(rows, Eigen::all), q_all(rows, Eigen::all), acc);
-      else if (kernel_.has_regular_part()) kernel_.regular_stokeslet(xt, cells.y_all(rows, Eigen::all), q_all(rows, Eigen::all), acc);
+      const Points ys = cells.y_all(rows, Eigen::all), qs = q_all(rows, Eigen::all);
+      if (gj == gi) {
+        if (kernel_.has_regular_part()) kernel_.regular_stokeslet(xt, ys, qs, acc);
+        return;
+      }
+      if (cells.f_zero_all[gj]) return;  // a body without load (rigid) has no single layer
+      split_near(
+          xt, ys, cells.near_zone_all[gj], d_.near_singular,
+          [&](const Points& sub) {
+            Points r = Points::Zero(sub.rows(), 3);
+            kernel_.stokeslet(sub, ys, qs, r);
+            return Points(r * inv8pi);
+          },
+          [&](const Points& sub) {
+            near_targets_ += int(sub.rows());
+            Points r = near_field(cells, gj).single_layer(cells.f_all[gj], sub);
+            if (kernel_.has_regular_part()) {
+              Points g = Points::Zero(sub.rows(), 3);
+              kernel_.regular_stokeslet(sub, ys, qs, g);
+              r += g * inv8pi;
+            }
+            return r;
+          },
+          direct);
     });
     for (Eigen::Index r = 0; r < completion_all.rows(); r += 3) {
       const Points xc = completion_all.row(r), F = completion_all.row(r + 1);
@@ -276,7 +394,7 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
           acc.row(t) += L.cross(d).transpose() / std::pow(d.norm(), 3);  // rotlet (free space)
         }
     }
-    rhs[i] = u + acc * inv8pi;
+    rhs[i] = u + acc * inv8pi + direct;
   }
 
   bool any_contrast = false;

@@ -4,6 +4,7 @@
 #include <petscsys.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "bics/membrane/membrane.hpp"
 #include "bics/solver/velocity.hpp"
@@ -82,4 +83,48 @@ TEST_CASE("Velocities do not depend on the number of ranks", "[solver][parallel]
       else CHECK(err < 1e-9);
     }
   }
+}
+
+TEST_CASE("Near-singular interactions: two spheres 0.05 apart, exact single-layer fields", "[solver]") {
+  // uniform traction 1.5 U_j on unit sphere j gives U_j on its own surface and the Stokes flow past a
+  // translating sphere outside it (oracles.md); the total on sphere 1 is U_1 + that flow of sphere 2.
+  const int p = 12;
+  const double gap = 0.05;
+  const Eigen::Vector3d c1(0, 0, 0), c2(0, 0, 2 + gap), U1(0.2, 0.1, -0.3), U2(-0.5, 0.4, 0.6);
+  auto uniform = [&](const Eigen::Vector3d& U) {
+    sh::ShVector f{sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
+    for (int c = 0; c < 3; ++c) f[c](0, 0) = 1.5 * U[c] * std::sqrt(4 * std::numbers::pi);
+    return f;
+  };
+  auto stokes = [](const Eigen::Vector3d& U, const Eigen::Vector3d& r) {
+    const double d = r.norm(), ur = U.dot(r);
+    return Eigen::Vector3d(0.75 * (U / d + ur * r / std::pow(d, 3)) + 0.25 * (U / std::pow(d, 3) - 3 * ur * r / std::pow(d, 5)));
+  };
+  const std::vector<sh::ShVector> x = {shapes::sphere(p, 1.0, c1), shapes::sphere(p, 1.0, c2)};
+  const std::vector<sh::ShVector> f = {uniform(U1), uniform(U2)};
+  kernels::FreeSpaceKernel kernel;
+  double err[2];
+  int near_targets = 0;
+  for (int near = 0; near < 2; ++near) {
+    solver::Discretization d;
+    d.p = p;
+    d.q_smooth = d.q_singular = 2 * p;
+    d.near_singular = near == 1;
+    solver::VelocitySolver vs(kernel, {0.0}, d, PETSC_COMM_SELF);
+    const std::vector<kernels::Points> u = vs.solve(x, f, std::vector<double>{1.0, 1.0});
+    if (near) near_targets = vs.last_near_targets();
+    sh::ShTransform tp(p);
+    const surface::Surface s1(tp, x[0]);
+    double e = 0;
+    for (Eigen::Index j = 0; j < u[0].rows(); ++j) {
+      const Eigen::Vector3d xj(s1.position()[0](j), s1.position()[1](j), s1.position()[2](j));
+      e = std::max(e, (u[0].row(j).transpose() - U1 - stokes(U2, xj - c2)).norm());
+    }
+    err[near] = e;
+  }
+  INFO("largest error on sphere 1: smooth rule " << err[0] << ", near-singular " << err[1] << " (" << near_targets
+                                                  << " near targets on both spheres)");
+  CHECK(near_targets > 0);
+  CHECK(err[1] < 1e-4);
+  CHECK(err[1] < 0.05 * err[0]);
 }

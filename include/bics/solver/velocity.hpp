@@ -7,7 +7,9 @@
 // with f the load the membrane puts on the fluid (f = -(sigma_out - sigma_in) n, the negative of
 // the traction jump), mu = 1. Self-interaction: singular quadrature of the free-space part plus the
 // smooth quadrature of the kernel's regular remainder (walls), if any; other cells: the whole kernel
-// by smooth quadrature on their upsampled grids.
+// by smooth quadrature on their upsampled grids, except for targets closer to another body than
+// four spacings of its upsampled grid, whose free-space part is evaluated near-singularly
+// (quadrature/near.hpp).
 //
 // Rigid particles (Power & Miranda 1987, completed double layer): the flow of particle r is a double
 // layer of density psi_r plus a Stokeslet and a rotlet at its centroid carrying its prescribed force F
@@ -24,6 +26,7 @@
 #include <vector>
 
 #include "bics/kernels/kernel.hpp"
+#include "bics/quadrature/near.hpp"
 #include "bics/quadrature/singular.hpp"
 #include "bics/quadrature/sources.hpp"
 
@@ -52,6 +55,8 @@ struct Discretization {
   int p = 12;            // order of the cell surfaces and densities
   int q_smooth = 24;     // order of the upsampled grid for the far field (other cells, regular parts)
   int q_singular = 24;   // order of the rotated grid of the singular quadrature
+  int q_near = 0;        // order of the near-field grid (0: 4p); see quadrature/near.hpp
+  bool near_singular = true;  // interpolate along the normal for targets close to another body
   double gmres_rtol = 1e-10;
   int gmres_max_it = 200;
 };
@@ -73,6 +78,8 @@ class VelocitySolver {
 
   /// GMRES iterations of the last solve (0 when every lambda is 1 and nothing is rigid).
   int last_iterations() const { return iterations_; }
+  /// Targets evaluated near-singularly in the last solve (single-layer pass).
+  int last_near_targets() const { return near_targets_; }
   const Discretization& discretization() const { return d_; }
 
  private:
@@ -80,6 +87,8 @@ class VelocitySolver {
   // y += the double-layer part of the operator for densities u (grid values, local cells)
   void apply_double_layer(const Cells& cells, const std::vector<Points>& u, std::vector<Points>& out) const;
   static PetscErrorCode mult(Mat A, Vec x, Vec y);
+  // the near field of global cell gj, made on first use
+  const quadrature::NearField& near_field(const Cells& cells, int gj) const;
   // the L2 projection of a density on cell i onto rigid motions, at its grid points
   Points rigid_projection(const Cells& cells, std::size_t i, const Points& psi) const;
 
@@ -87,9 +96,9 @@ class VelocitySolver {
   ShearFlow flow_;
   Discretization d_;
   MPI_Comm comm_;
-  sh::ShTransform tp_, tq_;
+  sh::ShTransform tp_, tq_, tnear_;
   quadrature::SingularQuadrature singular_;
-  int iterations_ = 0;
+  int iterations_ = 0, near_targets_ = 0;
   const Cells* active_ = nullptr;  // the cells of the solve in progress (for the MatShell)
 };
 
