@@ -60,6 +60,7 @@ add_library(bics_core
   src/membrane/membrane.cpp
   src/membrane/seed.cpp
   src/kernels/free_space.cpp
+  src/kernels/blake.cpp
   src/quadrature/sources.cpp
   src/quadrature/singular.cpp
   src/quadrature/near.cpp
@@ -75,7 +76,7 @@ target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig:
 
 # ---- the command line -----------------------------------------------------------------
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
-               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp)
+               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/green.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings)
 
 if(BICS_BUILD_TESTS)

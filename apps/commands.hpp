@@ -13,5 +13,6 @@ int accuracy_surface(const Args& args);
 int accuracy_membrane(const Args& args);
 int accuracy_quadrature(const Args& args);
 int accuracy_capsule(const Args& args);
+int green(const Args& args);
 
 }  // namespace bics::app

@@ -4,6 +4,7 @@
 //   bics accuracy membrane [--csv]    accuracy and cost of the membrane loads
 //   bics accuracy quadrature [--csv]  accuracy and cost of the on-surface layer potentials
 //   bics accuracy capsule [--csv]     accuracy versus p and dt of a capsule run, cost per step
+//   bics green --walls one --source 1,0,0 --target 1.5,0,0.2    the one-wall Green's function
 //
 // Every subcommand accepts PETSc options (-log_view, -help, ...) after its own arguments.
 #include <petscsys.h>
@@ -25,6 +26,8 @@ const char* usage =
     "commands:\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule\n"
+    "  green --walls none|one --source x,y,z --target x,y,z [--wall X] [--regular]\n"
+    "                           print the domain's Green's function (3x3)\n"
     "  version                  print the version\n"
     "  help                     this text\n";
 }
@@ -48,6 +51,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd == "accuracy") return bics::app::accuracy(args);
+    if (cmd == "green") return bics::app::green(args);
     if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), usage);
     return 2;
   } catch (const bics::Error& e) {

@@ -11,6 +11,7 @@ add_executable(bics_tests
   surface/test_closest_point.cpp
   membrane/test_consistency.cpp
   membrane/test_analytic.cpp
+  kernels/test_blake.cpp
   quadrature/test_singular.cpp
   quadrature/test_near.cpp
   solver/test_velocity.cpp
@@ -19,6 +20,7 @@ add_executable(bics_tests
   solver/test_integrators.cpp
   solver/test_rigid.cpp
   solver/test_simulation.cpp
+  solver/test_wall.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)
@@ -43,5 +45,15 @@ set_tests_properties("cli:accuracy-membrane" PROPERTIES ENVIRONMENT "${BICS_TEST
 add_test(NAME "cli:accuracy-quadrature-bad-pmax" COMMAND bics accuracy quadrature --pmax 99)
 set_tests_properties("cli:accuracy-quadrature-bad-pmax" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "--pmax must lie in \\[8, 36\\]")
+# bics green: the one-wall regular part at the source is diag(-3/(2h), -3/(4h), -3/(4h)); h = 2 here
+add_test(NAME "cli:green-one-wall-regular" COMMAND bics green --walls one --source 2,0,0 --target 2,0,0 --regular)
+set_tests_properties("cli:green-one-wall-regular" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "-7.5000000000000000e-01 +-?0.0000000000000000e\\+00 +-?0.0000000000000000e\\+00")
+add_test(NAME "cli:green-target-in-wall" COMMAND bics green --walls one --source 1,0,0 --target -1,0,0)
+set_tests_properties("cli:green-target-in-wall" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "must lie in the fluid")
+add_test(NAME "cli:green-bad-point" COMMAND bics green --walls none --source 1,0 --target 0,0,0)
+set_tests_properties("cli:green-bad-point" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "three comma-separated numbers")
 add_test(NAME "cli:unknown-study" COMMAND bics accuracy nosuchstudy)
 set_tests_properties("cli:unknown-study" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)

@@ -1,0 +1,96 @@
+// bics green --walls none|one|two [--wall X] [--side +1|-1] [--gap W] --source x,y,z --target x,y,z
+//            [--regular] [--stress] [--exact|--fast] [--periodic Ly,Lz]
+//
+// Prints the 3x3 Green's function G of the domain (row: velocity component, column: force
+// component; u = G F/(8 pi mu), mu = 1), or with --regular G minus the free-space Stokeslet
+// (finite at coincident points). Axes: x normal to the walls, z the flow direction.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "bics/kernels/blake.hpp"
+#include "bics/kernels/kernel.hpp"
+#include "bics/util/error.hpp"
+#include "commands.hpp"
+
+namespace bics::app {
+
+namespace {
+const char* green_usage =
+    "usage: bics green --walls none|one|two [--wall X] [--side 1|-1] [--gap W] --source x,y,z --target x,y,z "
+    "[--regular] [--stress] [--exact|--fast] [--periodic Ly,Lz]";
+
+Eigen::Vector3d parse_point(const std::string& key, const std::string& v) {
+  std::stringstream ss(v);
+  Eigen::Vector3d p;
+  char c1 = 0, c2 = 0;
+  if (!(ss >> p[0] >> c1 >> p[1] >> c2 >> p[2]) || c1 != ',' || c2 != ',' || !ss.eof())
+    throw Error(key + " takes three comma-separated numbers such as 0.5,0,1.2 (got '" + v + "')");
+  return p;
+}
+
+double parse_number(const std::string& key, const std::string& v) {
+  try {
+    std::size_t n = 0;
+    const double d = std::stod(v, &n);
+    if (n == v.size()) return d;
+  } catch (const std::exception&) {
+  }
+  throw Error(key + " takes a number (got '" + v + "')");
+}
+}  // namespace
+
+int green(const Args& args) {
+  std::string walls;
+  double wall = 0.0, gap = 0.0;
+  int side = 1;
+  bool regular = false, have_source = false, have_target = false;
+  Eigen::Vector3d source, target;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      require(i + 1 < args.size(), a + " needs a value; " + green_usage);
+      return args[++i];
+    };
+    if (a == "--walls") walls = value();
+    else if (a == "--wall") wall = parse_number(a, value());
+    else if (a == "--side") side = int(parse_number(a, value()));
+    else if (a == "--gap") gap = parse_number(a, value());
+    else if (a == "--source") source = parse_point(a, value()), have_source = true;
+    else if (a == "--target") target = parse_point(a, value()), have_target = true;
+    else if (a == "--regular") regular = true;
+    else if (a == "--stress") throw Error("--stress: the stress kernels are not available in bics green yet");
+    else if (a == "--exact" || a == "--fast" || a == "--periodic")
+      throw Error(a + " applies to the two-wall kernel, which is not implemented yet");
+    else throw Error("bics green: unknown argument '" + a + "'; " + green_usage);
+  }
+  require(!walls.empty(), std::string("bics green needs --walls none|one|two; ") + green_usage);
+  require(have_source && have_target, std::string("bics green needs --source and --target; ") + green_usage);
+  (void)gap;
+  Eigen::Matrix3d G;
+  if (walls == "none") {
+    require(regular || (target - source).norm() > 0,
+            "source and target coincide: the Stokeslet is singular there (use --regular for the regular part)");
+    const Eigen::Vector3d r = target - source;
+    G = Eigen::Matrix3d::Zero();
+    if (!regular) G = Eigen::Matrix3d::Identity() / r.norm() + r * r.transpose() / std::pow(r.norm(), 3);
+  } else if (walls == "one") {
+    require(side == 1 || side == -1, "--side is 1 (fluid at x > wall) or -1 (fluid at x < wall)");
+    require(side * (source[0] - wall) > 0 && side * (target[0] - wall) >= 0,
+            "source and target must lie in the fluid (x " + std::string(side > 0 ? ">" : "<") + " " +
+                std::to_string(wall) + " for --wall " + std::to_string(wall) + " --side " + std::to_string(side) + ")");
+    require(regular || (target - source).norm() > 0,
+            "source and target coincide: G is singular there (use --regular for G minus the Stokeslet)");
+    G = kernels::blake_tensor(target, source, wall, side, regular);
+  } else if (walls == "two") {
+    throw Error("the two-wall (Liron-Mochon) kernel is not implemented yet; use --walls none or one");
+  } else {
+    throw Error("--walls takes none, one or two (got '" + walls + "')");
+  }
+  std::printf("# %s, u = G F/(8 pi mu): rows velocity x,y,z, columns force x,y,z\n",
+              regular ? "G - S (regular part)" : "G");
+  for (int r = 0; r < 3; ++r) std::printf("% .16e % .16e % .16e\n", G(r, 0), G(r, 1), G(r, 2));
+  return 0;
+}
+
+}  // namespace bics::app

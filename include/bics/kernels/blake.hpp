@@ -1,0 +1,37 @@
+#pragma once
+// One plane wall: Blake's (1971) image system for the Stokeslet. The wall is the plane x = x_w
+// (x: the paper's wall-normal axis); the fluid lies on the side `side` (+1: x > x_w, -1: x < x_w).
+// G vanishes on the wall. In local coordinates with the normal as third axis, height h of the
+// source above the wall, image point y* (the mirror of y), r = x - y, R = x - y*:
+//   G_ij = S_ij(r) - S_ij(R) + 2 h M_jk d/dR_k [ h R_i/R^3 - delta_i3/R - R_i R_3/R^3 ],
+//   M = diag(1, 1, -1)  (Blake 1971; Pozrikidis 1992, section 2.5).
+// The regular remainder G - S is smooth at coincident points: at the source it is -3/(4h) for
+// forces along the wall and -3/(2h) normal to it.
+#include "bics/kernels/kernel.hpp"
+
+namespace bics::kernels {
+
+/// The one-wall Green's function for one target and one source, u = G F/(8 pi mu).
+/// regular: G - S instead of G.
+Eigen::Matrix3d blake_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side, bool regular);
+
+class BlakeKernel : public Kernel {
+ public:
+  BlakeKernel(double wall_x, int side);
+  std::string name() const override;
+  void stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  /// Not available yet: throws bics::Error (viscosity contrast and rigid bodies need it).
+  void stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
+  bool has_regular_part() const override { return true; }
+  void regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
+
+  double wall() const { return xw_; }
+  int side() const { return side_; }
+
+ private:
+  double xw_;
+  int side_;
+};
+
+}  // namespace bics::kernels
