@@ -1,5 +1,6 @@
 #include "bics/kernels/blake.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -9,37 +10,119 @@
 namespace bics::kernels {
 
 namespace {
-Eigen::Matrix3d stokeslet_tensor(const Eigen::Vector3d& r) {
-  const double d = r.norm();
-  return Eigen::Matrix3d::Identity() / d + r * r.transpose() / (d * d * d);
+
+// Forward-mode derivative in three directions: value and gradient.
+struct Dual {
+  double v;
+  Eigen::Vector3d g;
+  Dual(double value = 0.0) : v(value), g(Eigen::Vector3d::Zero()) {}
+  Dual(double value, const Eigen::Vector3d& grad) : v(value), g(grad) {}
+};
+inline Dual operator+(const Dual& a, const Dual& b) { return {a.v + b.v, a.g + b.g}; }
+inline Dual operator-(const Dual& a, const Dual& b) { return {a.v - b.v, a.g - b.g}; }
+inline Dual operator-(const Dual& a) { return {-a.v, -a.g}; }
+inline Dual operator*(const Dual& a, const Dual& b) { return {a.v * b.v, a.g * b.v + a.v * b.g}; }
+inline Dual operator/(const Dual& a, const Dual& b) { return {a.v / b.v, (a.g * b.v - a.v * b.g) / (b.v * b.v)}; }
+inline Dual sqrt(const Dual& a) {
+  const double s = std::sqrt(a.v);
+  return {s, a.g / (2.0 * s)};
 }
+inline double value(double a) { return a; }
+inline double value(const Dual& a) { return a.v; }
+using std::sqrt;
+
+// Blake's tensor G_ij (velocity i at x, force j at y) and pressure P_j (u = G F/(8 pi), p = P.F/(8 pi))
+// in local coordinates (normal axis last, wall at height 0), for a target of scalar type T.
+// Pressure of the image system: P_j = 2 r_j/r^3 - 2 R_j/R^3 - 4 h M_jk d/dR_k (R_3/R^3).
+template <class T>
+void blake_local(const std::array<T, 3>& xl, const Eigen::Vector3d& yl, bool regular, T G[3][3], T P[3]) {
+  const double h = yl[2];
+  T r[3], R[3];
+  for (int a = 0; a < 3; ++a) {
+    r[a] = xl[a] - T(yl[a]);
+    R[a] = xl[a] - T(a == 2 ? -h : yl[a]);
+  }
+  const T Rn = sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2]);
+  const T iR = T(1.0) / Rn, iR3 = iR * iR * iR, iR5 = iR3 * iR * iR;
+  const T R3 = R[2];
+  const double M[3] = {1.0, 1.0, -1.0};
+  T ir = 0.0, ir3 = 0.0;
+  if (!regular) {
+    const T rn = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    ir = T(1.0) / rn;
+    ir3 = ir * ir * ir;
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double dik = i == k ? 1.0 : 0.0, di3 = i == 2 ? 1.0 : 0.0, d3k = k == 2 ? 1.0 : 0.0;
+      T g = -(T(dik) * iR + R[i] * R[k] * iR3);
+      if (!regular) g = g + T(dik) * ir + r[i] * r[k] * ir3;
+      const T dA = T(h) * (T(dik) * iR3 - T(3.0) * R[i] * R[k] * iR5) + T(di3) * R[k] * iR3 -
+                   (T(dik) * R3 + R[i] * T(d3k)) * iR3 + T(3.0) * R[i] * R3 * R[k] * iR5;
+      G[i][k] = g + T(2.0 * h * M[k]) * dA;
+    }
+    // d/dR_k (R_3/R^3) = delta_3k/R^3 - 3 R_3 R_k/R^5, with j = k (M diagonal)
+    const double d3i = i == 2 ? 1.0 : 0.0;
+    T pj = -T(2.0) * R[i] * iR3 - T(4.0 * h * M[i]) * (T(d3i) * iR3 - T(3.0) * R3 * R[i] * iR5);
+    if (!regular) pj = pj + T(2.0) * r[i] * ir3;
+    P[i] = pj;
+  }
+}
+
+// global (x normal) = Pm local
+Eigen::Matrix3d local_to_global(int side) {
+  Eigen::Matrix3d Pm = Eigen::Matrix3d::Zero();
+  Pm(0, 2) = side;
+  Pm(1, 0) = 1.0;
+  Pm(2, 1) = 1.0;
+  return Pm;
+}
+Eigen::Vector3d to_local(const Eigen::Vector3d& v, double wall_x, int side) {
+  return {v[1], v[2], side * (v[0] - wall_x)};
+}
+
 }  // namespace
 
 Eigen::Matrix3d blake_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side, bool regular) {
-  // local coordinates: (tangential y, tangential z, normal height), normal axis last
-  auto local = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v[1], v[2], side * (v[0] - wall_x)); };
-  const Eigen::Vector3d xl = local(x), yl = local(y);
-  const double h = yl[2];
-  const Eigen::Vector3d ys(yl[0], yl[1], -h);
-  const Eigen::Vector3d r = xl - yl, R = xl - ys;
-  const double Rn = R.norm(), R3 = R[2];
-  const double iR = 1.0 / Rn, iR3 = iR * iR * iR, iR5 = iR3 * iR * iR;
-  Eigen::Matrix3d G = -stokeslet_tensor(R);
-  if (!regular) G += stokeslet_tensor(r);
-  const double M[3] = {1.0, 1.0, -1.0};
+  const Eigen::Vector3d xl = to_local(x, wall_x, side), yl = to_local(y, wall_x, side);
+  double G[3][3], P[3];
+  blake_local<double>({xl[0], xl[1], xl[2]}, yl, regular, G, P);
+  Eigen::Matrix3d Gl;
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) {
-      const double dik = i == k ? 1.0 : 0.0, di3 = i == 2 ? 1.0 : 0.0, d3k = k == 2 ? 1.0 : 0.0;
-      const double dA = h * (dik * iR3 - 3.0 * R[i] * R[k] * iR5) + di3 * R[k] * iR3 - (dik * R3 + R[i] * d3k) * iR3 +
-                        3.0 * R[i] * R3 * R[k] * iR5;
-      G(i, k) += 2.0 * h * M[k] * dA;  // M_jk is diagonal: j = k
-    }
-  // back to global axes (x normal): permutation and the reflection of the normal component
-  Eigen::Matrix3d P = Eigen::Matrix3d::Zero();  // global = P local
-  P(0, 2) = side;
-  P(1, 0) = 1.0;
-  P(2, 1) = 1.0;
-  return P * G * P.transpose();
+    for (int j = 0; j < 3; ++j) Gl(i, j) = G[i][j];
+  const Eigen::Matrix3d Pm = local_to_global(side);
+  return Pm * Gl * Pm.transpose();
+}
+
+Eigen::Vector3d blake_pressure(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side, bool regular) {
+  const Eigen::Vector3d xl = to_local(x, wall_x, side), yl = to_local(y, wall_x, side);
+  double G[3][3], P[3];
+  blake_local<double>({xl[0], xl[1], xl[2]}, yl, regular, G, P);
+  return local_to_global(side) * Eigen::Vector3d(P[0], P[1], P[2]);
+}
+
+std::array<Eigen::Matrix3d, 3> blake_stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x, double wall_x, int side,
+                                            bool regular) {
+  // flow at the point y of a unit force e_i at x: velocity G_ji(y, x), pressure P_i(y, x)/(8 pi);
+  // stress (times 8 pi) T[i](j, k) = -delta_jk P_i + d G_ji/d y_k + d G_ki/d y_j
+  const Eigen::Vector3d yl = to_local(y, wall_x, side), xl = to_local(x, wall_x, side);
+  std::array<Dual, 3> yd = {Dual(yl[0], Eigen::Vector3d::UnitX()), Dual(yl[1], Eigen::Vector3d::UnitY()),
+                            Dual(yl[2], Eigen::Vector3d::UnitZ())};
+  Dual G[3][3], P[3];
+  blake_local<Dual>(yd, xl, regular, G, P);
+  const Eigen::Matrix3d Pm = local_to_global(side);
+  std::array<Eigen::Matrix3d, 3> Tl;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        Tl[i](j, k) = (j == k ? -P[i].v : 0.0) + G[j][i].g[k] + G[k][i].g[j];
+  // rotate all three indices to global axes
+  std::array<Eigen::Matrix3d, 3> T;
+  for (int a = 0; a < 3; ++a) {
+    T[a].setZero();
+    for (int i = 0; i < 3; ++i) T[a] += Pm(a, i) * (Pm * Tl[i] * Pm.transpose());
+  }
+  return T;
 }
 
 BlakeKernel::BlakeKernel(double wall_x, int side) : xw_(wall_x), side_(side) {
@@ -66,13 +149,22 @@ void BlakeKernel::regular_stokeslet(const Points& x, const Points& y, const Poin
       u.row(t) += (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), xw_, side_, true) * q.row(s).transpose()).transpose();
 }
 
-void BlakeKernel::stresslet(const Points&, const Points&, const Points&, const Points&, Points&) const {
-  throw Error("the stress tensor of the one-wall kernel is not implemented yet: with one wall, use lambda = 1 "
-              "deformable cells (viscosity contrast and rigid particles need the double layer)");
+void BlakeKernel::stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+  log::Scope scope(log::event("KernelOneWall"));
+  for (Eigen::Index t = 0; t < x.rows(); ++t)
+    for (Eigen::Index s = 0; s < y.rows(); ++s) {
+      const auto T = blake_stress(y.row(s).transpose(), x.row(t).transpose(), xw_, side_, false);
+      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * T[i] * n.row(s).transpose();
+    }
 }
 
 void BlakeKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
-  stresslet(x, y, n, m, u);
+  log::Scope scope(log::event("KernelOneWall"));
+  for (Eigen::Index t = 0; t < x.rows(); ++t)
+    for (Eigen::Index s = 0; s < y.rows(); ++s) {
+      const auto T = blake_stress(y.row(s).transpose(), x.row(t).transpose(), xw_, side_, true);
+      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * T[i] * n.row(s).transpose();
+    }
 }
 
 }  // namespace bics::kernels

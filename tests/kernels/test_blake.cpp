@@ -4,6 +4,7 @@
 #include <random>
 
 #include "bics/kernels/blake.hpp"
+#include "bics/sh/transform.hpp"
 
 using namespace bics;
 using kernels::blake_tensor;
@@ -53,4 +54,57 @@ TEST_CASE("Blake: regular part at the source is -3/(4h) along the wall and -3/(2
     CHECK(R(2, 2) == Approx(-3.0 / (4 * h)).epsilon(1e-13));
     CHECK(std::abs(R(0, 1)) + std::abs(R(0, 2)) + std::abs(R(1, 2)) + std::abs(R(1, 0)) < 1e-14);
   }
+}
+
+TEST_CASE("Blake: Stokes equations lap G = grad P, and the stress tensor's free-space limit", "[kernels]") {
+  using kernels::blake_pressure;
+  using kernels::blake_stress;
+  std::mt19937 gen(4);
+  std::uniform_real_distribution<double> U(-1.0, 1.0), H(0.4, 1.5);
+  for (int side : {1, -1}) {
+    for (int k = 0; k < 10; ++k) {
+      const Eigen::Vector3d y(side * H(gen), U(gen), U(gen)), x(side * H(gen) + side * 0.8, U(gen), U(gen));
+      const double e = 1e-2;
+      Eigen::Matrix3d lap = Eigen::Matrix3d::Zero(), gradP = Eigen::Matrix3d::Zero();  // (i, j)
+      for (int a = 0; a < 3; ++a) {
+        Eigen::Vector3d d = Eigen::Vector3d::Zero();
+        d[a] = e;
+        auto G = [&](const Eigen::Vector3d& z) { return blake_tensor(z, y, 0.0, side, false); };
+        auto P = [&](const Eigen::Vector3d& z) { return blake_pressure(z, y, 0.0, side, false); };
+        lap += (-G(x + 2 * d) + 16 * G(x + d) - 30 * G(x) + 16 * G(x - d) - G(x - 2 * d)) / (12 * e * e);
+        gradP.row(a) = ((8 * (P(x + d) - P(x - d)) - (P(x + 2 * d) - P(x - 2 * d))) / (12 * e)).transpose();
+      }
+      CHECK((lap - gradP).cwiseAbs().maxCoeff() < 1e-5 * (1 + gradP.cwiseAbs().maxCoeff()));
+    }
+  }
+  // far from the wall the stress is the free-space stresslet -6 rhat_i rhat_j rhat_k/|rhat|^5, rhat = y - x
+  const Eigen::Vector3d x(1e4, 0.1, 0.2), y(1e4 + 0.3, -0.4, 0.5), rh = y - x;
+  const auto T = kernels::blake_stress(y, x, 0.0, 1, false);
+  double err = 0, scale = 6 / std::pow(rh.norm(), 2);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) err = std::max(err, std::abs(T[i](j, k) + 6 * rh[i] * rh[j] * rh[k] / std::pow(rh.norm(), 5)));
+  CHECK(err < 1e-3 * scale);
+}
+
+TEST_CASE("Blake: the regular stress integrates to zero over a closed surface (no sources inside)", "[kernels]") {
+  // int T_reg(y, x) . n dS_y = 0 over a sphere next to the wall, for a target inside or outside it:
+  // the image flow is a regular Stokes flow there, so its traction has no net force
+  const int p = 16;
+  const double a = 0.7;
+  const Eigen::Vector3d c(1.0, 0.0, 0.0);
+  sh::ShTransform tr(p);
+  double worst = 0;
+  for (const Eigen::Vector3d& x : {Eigen::Vector3d(1.2, 0.1, 0.0), Eigen::Vector3d(2.5, 0.0, 0.3)}) {
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();  // (i, j) = int T_ijk n_k dS
+    for (int i = 0; i < tr.grid().nlat(); ++i)
+      for (int k = 0; k < tr.grid().nlon(); ++k) {
+        const double t = tr.grid().theta(i), f = tr.grid().phi(k);
+        const Eigen::Vector3d n(std::sin(t) * std::cos(f), std::sin(t) * std::sin(f), std::cos(t)), y = c + a * n;
+        const auto T = kernels::blake_stress(y, x, 0.0, 1, true);
+        for (int ii = 0; ii < 3; ++ii) sum.row(ii) += tr.grid().weights()(i, k) * a * a * (T[ii] * n).transpose();
+      }
+    worst = std::max(worst, sum.cwiseAbs().maxCoeff());
+  }
+  CHECK(worst < 1e-10);
 }

@@ -3,6 +3,7 @@
 // the streamlines.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "bics/kernels/blake.hpp"
 #include "bics/solver/simulation.hpp"
@@ -45,14 +46,45 @@ TEST_CASE("Drop next to a wall migrates away from it; in free space it does not"
   CHECK(vf < 1e-5);
 }
 
-TEST_CASE("The one-wall kernel refuses the double layer with a message", "[solver][walls]") {
-  const int p = 6;
+TEST_CASE("Rigid sphere approaching a wall: Brenner's exact drag (1961)", "[solver][walls]") {
+  // F/(6 pi mu a U) = 3.0361 at h/a = 1.5431 and 1.4129 at h/a = 3.7622 (oracles.md, "One wall")
+  const int p = 16;
+  kernels::BlakeKernel kernel(0.0, 1);
+  solver::Discretization d;
+  d.p = p;
+  d.q_smooth = d.q_singular = 2 * p;
+  solver::VelocitySolver vs(kernel, {0.0}, d, PETSC_COMM_SELF);
+  const sh::ShVector zero{sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
+  for (auto [h, brenner] : {std::pair{1.5431, 3.0361}, std::pair{3.7622, 1.4129}}) {
+    const Eigen::Vector3d F(-1.0, 0.0, 0.0);  // towards the wall
+    const sh::ShVector x = surface::shapes::sphere(p, 1.0, Eigen::Vector3d(h, 0, 0));
+    const kernels::Points u = vs.solve({x}, {zero}, std::vector<solver::Body>{solver::Body::rigid_particle(F)})[0];
+    const double Ux = u.col(0).mean();  // a rigid translation: the same at every point
+    const double lambda = F.norm() / (6 * std::numbers::pi * std::abs(Ux));
+    INFO("h/a = " << h << ": drag ratio " << lambda << " (Brenner " << brenner << "), GMRES " << vs.last_iterations());
+    CHECK(lambda == Approx(brenner).epsilon(5e-3));
+    CHECK(Ux < 0);
+    CHECK(u.col(1).cwiseAbs().maxCoeff() < 1e-8);
+  }
+}
+
+TEST_CASE("A drop with viscosity contrast next to a wall: the double layer of the one-wall kernel in GMRES",
+          "[solver][walls]") {
+  const int p = 8;
   kernels::BlakeKernel kernel(0.0, 1);
   solver::Discretization d;
   d.p = p;
   d.q_smooth = d.q_singular = 2 * p;
   solver::VelocitySolver vs(kernel, {1.0}, d, PETSC_COMM_SELF);
-  const sh::ShVector x = surface::shapes::sphere(p, 1.0, Eigen::Vector3d(2, 0, 0));
-  const sh::ShVector zero{sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
-  CHECK_THROWS_WITH(vs.solve({x}, {zero}, std::vector<double>{3.0}), Catch::Contains("not implemented yet"));
+  const sh::ShVector x = surface::shapes::sphere(p, 1.0, Eigen::Vector3d(1.8, 0, 0));
+  membrane::Membrane m(x, 2 * p);
+  m.add(std::make_unique<membrane::SurfaceTensionLaw>(5.0));
+  const sh::ShVector f = m.load(surface::shapes::smoothly_deformed(x, 0.05));
+  const auto u1 = vs.solve({x}, {f}, std::vector<double>{1.0})[0];
+  CHECK(vs.last_iterations() == 0);
+  const auto u3 = vs.solve({x}, {f}, std::vector<double>{3.0})[0];
+  INFO("GMRES iterations " << vs.last_iterations());
+  CHECK(vs.last_iterations() > 0);
+  CHECK(vs.last_iterations() < 30);
+  CHECK((u3 - u1).cwiseAbs().maxCoeff() > 1e-3);  // the contrast changes the flow
 }

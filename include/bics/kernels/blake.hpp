@@ -7,6 +7,8 @@
 //   M = diag(1, 1, -1)  (Blake 1971; Pozrikidis 1992, section 2.5).
 // The regular remainder G - S is smooth at coincident points: at the source it is -3/(4h) for
 // forces along the wall and -3/(2h) normal to it.
+#include <array>
+
 #include "bics/kernels/kernel.hpp"
 
 namespace bics::kernels {
@@ -15,12 +17,22 @@ namespace bics::kernels {
 /// regular: G - S instead of G.
 Eigen::Matrix3d blake_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side, bool regular);
 
+/// Pressure vector P_j of the one-wall flow at x due to a force at y: p = P.F/(8 pi mu).
+///   P_j = 2 r_j/r^3 - 2 R_j/R^3 - 4 h M_jk d/dR_k (R_3/R^3)  (local axes as above)
+Eigen::Vector3d blake_pressure(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side, bool regular);
+
+/// Stress tensor of the one-wall Green's function, T[i](j, k) = T_ijk(y, x): the stress sigma_jk at y
+/// (times 8 pi) of the flow due to a unit force e_i at x, -delta_jk P_i + dG_ji/dy_k + dG_ki/dy_j.
+/// The double layer is u_i(x) = sum T_ijk(y, x) m_j n_k; free space gives -6 rhat_i rhat_j rhat_k/|rhat|^5.
+/// Velocity gradients by forward-mode differentiation of the closed form (exact to round-off).
+std::array<Eigen::Matrix3d, 3> blake_stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x, double wall_x, int side,
+                                            bool regular);
+
 class BlakeKernel : public Kernel {
  public:
   BlakeKernel(double wall_x, int side);
   std::string name() const override;
   void stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
-  /// Not available yet: throws bics::Error (viscosity contrast and rigid bodies need it).
   void stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
   bool has_regular_part() const override { return true; }
   void regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
