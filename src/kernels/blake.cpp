@@ -135,36 +135,35 @@ std::string BlakeKernel::name() const {
   return s.str();
 }
 
+namespace {
+void blake_stokeslet_sum(const Points& x, const Points& y, const Points& q, Points& u, double xw, int side, bool regular) {
+  log::Scope scope(log::event("KernelOneWall"));
+  for (Eigen::Index t = 0; t < x.rows(); ++t)
+    for (Eigen::Index s = 0; s < y.rows(); ++s)
+      u.row(t) += (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), xw, side, regular) * q.row(s).transpose()).transpose();
+}
+void blake_stresslet_sum(const Points& x, const Points& y, const Points& n, const Points& m, Points& u, double xw, int side,
+                         bool regular) {
+  log::Scope scope(log::event("KernelOneWall"));
+  for (Eigen::Index t = 0; t < x.rows(); ++t)
+    for (Eigen::Index s = 0; s < y.rows(); ++s) {
+      const auto T = blake_stress(y.row(s).transpose(), x.row(t).transpose(), xw, side, regular);
+      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * T[i] * n.row(s).transpose();
+    }
+}
+}  // namespace
+
 void BlakeKernel::stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
-  log::Scope scope(log::event("KernelOneWall"));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s)
-      u.row(t) += (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), xw_, side_, false) * q.row(s).transpose()).transpose();
+  blake_stokeslet_sum(x, y, q, u, xw_, side_, false);
 }
-
 void BlakeKernel::regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
-  log::Scope scope(log::event("KernelOneWall"));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s)
-      u.row(t) += (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), xw_, side_, true) * q.row(s).transpose()).transpose();
+  blake_stokeslet_sum(x, y, q, u, xw_, side_, true);
 }
-
 void BlakeKernel::stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
-  log::Scope scope(log::event("KernelOneWall"));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s) {
-      const auto T = blake_stress(y.row(s).transpose(), x.row(t).transpose(), xw_, side_, false);
-      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * T[i] * n.row(s).transpose();
-    }
+  blake_stresslet_sum(x, y, n, m, u, xw_, side_, false);
 }
-
 void BlakeKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
-  log::Scope scope(log::event("KernelOneWall"));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s) {
-      const auto T = blake_stress(y.row(s).transpose(), x.row(t).transpose(), xw_, side_, true);
-      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * T[i] * n.row(s).transpose();
-    }
+  blake_stresslet_sum(x, y, n, m, u, xw_, side_, true);
 }
 
 }  // namespace bics::kernels
