@@ -20,6 +20,7 @@ find_package(PkgConfig REQUIRED)
 pkg_search_module(PETSC REQUIRED IMPORTED_TARGET PETSc)
 pkg_search_module(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_search_module(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)   # parallel flavour
+pkg_search_module(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(BICS_BUILD_TESTS)
@@ -68,15 +69,17 @@ add_library(bics_core
   src/solver/model.cpp
   src/solver/simulation.cpp
   src/diagnostics/shape.cpp
+  src/scene/scene.cpp
 )
 target_include_directories(bics_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig::FFTW
-                      PkgConfig::HDF5 MPI::MPI_CXX PRIVATE bics_warnings)
+                      PkgConfig::HDF5 MPI::MPI_CXX PRIVATE PkgConfig::TOMLPP bics_warnings)
 
 # ---- the command line -----------------------------------------------------------------
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
-               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/green.cpp)
+               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/green.cpp
+               apps/check.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings)
 
 if(BICS_BUILD_TESTS)

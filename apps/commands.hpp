@@ -14,5 +14,6 @@ int accuracy_membrane(const Args& args);
 int accuracy_quadrature(const Args& args);
 int accuracy_capsule(const Args& args);
 int green(const Args& args);
+int check(const Args& args);
 
 }  // namespace bics::app

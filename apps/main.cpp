@@ -1,5 +1,6 @@
 // bics: boundary-integral Stokes flow of deformable cells between two walls.
 //
+//   bics check data/scenes/capsule-shear.toml   validate a scene, print what it activates
 //   bics accuracy surface [--csv]     spectral accuracy and cost of the surface geometry
 //   bics accuracy membrane [--csv]    accuracy and cost of the membrane loads
 //   bics accuracy quadrature [--csv]  accuracy and cost of the on-surface layer potentials
@@ -24,6 +25,7 @@ const char* usage =
     "usage: bics COMMAND [ARGS] [PETSc options]\n"
     "\n"
     "commands:\n"
+    "  check SCENE              validate a scene, print its parameters and active effects\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule\n"
     "  green --walls none|one --source x,y,z --target x,y,z [--wall X] [--regular]\n"
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "accuracy") return bics::app::accuracy(args);
     if (cmd == "green") return bics::app::green(args);
+    if (cmd == "check") return bics::app::check(args);
     if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), usage);
     return 2;
   } catch (const bics::Error& e) {

@@ -21,6 +21,7 @@ add_executable(bics_tests
   solver/test_rigid.cpp
   solver/test_simulation.cpp
   solver/test_wall.cpp
+  scene/test_scene.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)
@@ -55,5 +56,12 @@ set_tests_properties("cli:green-target-in-wall" PROPERTIES ENVIRONMENT "${BICS_T
 add_test(NAME "cli:green-bad-point" COMMAND bics green --walls none --source 1,0 --target 0,0,0)
 set_tests_properties("cli:green-bad-point" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "three comma-separated numbers")
+# bics check: shipped scenes are valid, a bad one fails with its message and exit status 1
+foreach(scene capsule-shear drop-wall)
+  add_test(NAME "cli:check-${scene}" COMMAND bics check ${PROJECT_SOURCE_DIR}/data/scenes/${scene}.toml)
+  set_tests_properties("cli:check-${scene}" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" PASS_REGULAR_EXPRESSION "scene is valid")
+endforeach()
+add_test(NAME "cli:check-missing-file" COMMAND bics check ${PROJECT_SOURCE_DIR}/data/scenes/no-such-scene.toml)
+set_tests_properties("cli:check-missing-file" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)
 add_test(NAME "cli:unknown-study" COMMAND bics accuracy nosuchstudy)
 set_tests_properties("cli:unknown-study" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)

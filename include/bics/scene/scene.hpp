@@ -1,0 +1,68 @@
+#pragma once
+// Scene files (TOML): the plain-data description of a run, parsed and validated before anything
+// is computed. Every problem is reported as one bics::Error naming the file, line and key and
+// saying how to fix it (docs/user-guide.md lists every key).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace bics::scene {
+
+struct CellConfig {
+  std::string model;             // "capsule", "rbc", "drop", "rigid"
+  double reduced_volume = 0;     // capsule: 0.98, rbc: 0.64; drop/rigid: 1 (sphere) unless set
+  std::string law;               // capsule/rbc: "skalak" (default) or "neo-hookean"
+  double Ca = 0;                 // capsule/rbc: mu gamma_dot R/G_s; drop: mu gamma_dot R/sigma
+  double C = 0;                  // Skalak area-dilation ratio K_alpha/G_s
+  bool from_seed = false;        // Ca and C were given as the paper's (Ca_seed, kappa_alpha/kappa_s)
+  double Ca_seed = 0, kappa_ratio = 0;
+  double bending = 0;            // reduced bending modulus kappa_b/(G_s R^2); 0: no bending term
+  double spontaneous_curvature = 0;
+  double viscosity_ratio = 1.0;  // mu_in/mu (not for rigid)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // direction of the reference shape's symmetry axis
+  int line = 0;                  // line of its [[cell]] header in the scene file
+};
+
+struct Numerics {
+  int p = 12;
+  int upsample = 2;              // evaluation grids of order upsample * p
+  std::string integrator = "rk4";  // "heun", "rk4", "adaptive"
+  double dt = 0.005;
+  double tolerance = 1e-4;       // adaptive: rtol
+  double t_end = 1.0;
+  double gmres_rtol = 1e-10;
+  bool near_singular = true;
+};
+
+struct Output {
+  double every = 0.1;            // diagnostics cadence (time units)
+  double checkpoint_every = 1.0;
+};
+
+struct Scene {
+  std::string file;
+  std::string walls = "none";    // "none", "one", "two"
+  double wall = 0.0;             // one wall: its position x (fluid at x > wall)
+  double gap = 0.0;              // two walls: W (walls at x = -W/2, +W/2)
+  std::string lateral = "unbounded";
+  double box_y = 0, box_z = 0;   // periodic box
+  double shear_rate = 1.0;
+  std::vector<CellConfig> cells;
+  Numerics numerics;
+  Output output;
+};
+
+/// Parses and validates a scene file. Throws bics::Error("FILE:LINE: key: problem; fix") on the
+/// first problem found. Writes nothing.
+Scene load_scene(const std::string& path);
+/// The same from TOML text (name: used in messages).
+Scene parse_scene(const std::string& text, const std::string& name);
+
+/// Resolved parameters, dimensionless groups and active effects, as `bics check` prints them.
+std::string describe(const Scene& s);
+
+/// The effects a scene activates (physics.md section 9), in words.
+std::vector<std::string> active_effects(const Scene& s);
+
+}  // namespace bics::scene

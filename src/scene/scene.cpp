@@ -1,0 +1,413 @@
+#include "bics/scene/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "bics/membrane/seed.hpp"
+#include "bics/sh/transform.hpp"
+#include "bics/surface/closest_point.hpp"
+#include "bics/surface/shapes.hpp"
+#include "bics/surface/surface.hpp"
+#include "bics/util/error.hpp"
+
+namespace bics::scene {
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// Typed, range-checked access to one table; unknown keys are reported with a suggestion.
+class Reader {
+ public:
+  Reader(const toml::table& t, std::string file, std::string section, const std::vector<std::string>& allowed, int line)
+      : t_(t), file_(std::move(file)), section_(std::move(section)), line_(line) {
+    for (const auto& [k, v] : t) {
+      const std::string key(k.str());
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string best;
+      std::size_t bd = 1000;
+      for (const auto& a : allowed)
+        if (edit_distance(key, a) < bd) bd = edit_distance(key, a), best = a;
+      std::string msg = "unknown key '" + key + "'";
+      if (bd <= 3) msg += "; did you mean '" + best + "'?";
+      else {
+        msg += "; the keys of " + section_ + " are:";
+        for (const auto& a : allowed) msg += " " + a;
+      }
+      fail_at(int(v.source().begin.line), key, msg);
+    }
+  }
+
+  [[noreturn]] void fail_at(int line, const std::string& key, const std::string& msg) const {
+    throw Error(file_ + ":" + std::to_string(line) + ": " + section_ + (key.empty() ? "" : " " + key) + ": " + msg);
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& msg) const { fail_at(line_of(key), key, msg); }
+  int line_of(const std::string& key) const {
+    const toml::node* n = t_.get(key);
+    return n ? int(n->source().begin.line) : line_;
+  }
+  bool has(const std::string& key) const { return t_.contains(key); }
+
+  double number(const std::string& key, double def, double lo, double hi, bool lo_open = false) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return def;
+    double v;
+    if (auto d = n->value_exact<double>()) v = *d;
+    else if (auto i = n->value_exact<int64_t>()) v = double(*i);
+    else fail(key, "expected a number, got " + type_name(*n));
+    if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
+      fail(key, "value " + fmt(v) + " is out of range; use a value in " + (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]");
+    return v;
+  }
+  int integer(const std::string& key, int def, int lo, int hi) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return def;
+    auto i = n->value_exact<int64_t>();
+    if (!i) fail(key, "expected a whole number, got " + type_name(*n));
+    if (*i < lo || *i > hi) fail(key, "value " + std::to_string(*i) + " is out of range; use " + std::to_string(lo) + " ... " + std::to_string(hi));
+    return int(*i);
+  }
+  bool boolean(const std::string& key, bool def) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return def;
+    auto b = n->value_exact<bool>();
+    if (!b) fail(key, "expected true or false, got " + type_name(*n));
+    return *b;
+  }
+  std::string choice(const std::string& key, const std::string& def, const std::vector<std::string>& options) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return def;
+    auto s = n->value_exact<std::string>();
+    if (!s) fail(key, "expected a string, got " + type_name(*n));
+    if (std::find(options.begin(), options.end(), *s) == options.end()) {
+      std::string msg = "'" + *s + "' is not one of";
+      for (const auto& o : options) msg += " \"" + o + "\"";
+      fail(key, msg);
+    }
+    return *s;
+  }
+  std::vector<double> numbers(const std::string& key, std::size_t count, const std::vector<double>& def) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return def;
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != count) fail(key, "expected an array of " + std::to_string(count) + " numbers");
+    std::vector<double> out;
+    for (const auto& e : *a) {
+      if (auto d = e.value_exact<double>()) out.push_back(*d);
+      else if (auto i = e.value_exact<int64_t>()) out.push_back(double(*i));
+      else fail(key, "expected an array of " + std::to_string(count) + " numbers");
+    }
+    return out;
+  }
+
+ private:
+  static std::string type_name(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a number";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::table: return "a table";
+      default: return "another type";
+    }
+  }
+  const toml::table& t_;
+  std::string file_, section_;
+  int line_;
+};
+
+const toml::table& sub_table(const toml::table& root, const std::string& name, const std::string& file) {
+  static const toml::table empty;
+  const toml::node* n = root.get(name);
+  if (!n) return empty;
+  if (!n->is_table())
+    throw Error(file + ":" + std::to_string(n->source().begin.line) + ": " + name + ": expected a table [" + name + "]");
+  return *n->as_table();
+}
+
+Eigen::Matrix3d rotation_to(const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
+}
+
+sh::ShVector reference_shape(const CellConfig& c, int p) {
+  sh::ShVector x;
+  if (c.model == "rbc") x = surface::shapes::rbc_reference(p, c.reduced_volume);
+  else if (c.reduced_volume < 1.0) x = surface::shapes::capsule_reference(p, c.reduced_volume);
+  else x = surface::shapes::sphere(p);
+  return surface::shapes::transformed(x, rotation_to(c.axis), c.center);
+}
+
+void validate_geometry(const Scene& s) {
+  const int p = s.numerics.p;
+  sh::ShTransform tr(p);
+  std::vector<sh::ShVector> shapes;
+  std::vector<Eigen::AlignedBox3d> boxes;
+  auto where = [&](std::size_t i) { return s.file + ":" + std::to_string(s.cells[i].line) + ": [[cell]] " + std::to_string(i + 1); };
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    shapes.push_back(reference_shape(s.cells[i], p));
+    const surface::Surface sf(tr, shapes.back());
+    Eigen::AlignedBox3d b;
+    for (Eigen::Index j = 0; j < sf.position()[0].size(); ++j)
+      b.extend(Eigen::Vector3d(sf.position()[0](j), sf.position()[1](j), sf.position()[2](j)));
+    boxes.push_back(b);
+    const double lo = b.min().x(), hi = b.max().x();
+    if (s.walls == "one" && lo <= s.wall)
+      throw Error(where(i) + ": the cell crosses the wall at x = " + fmt(s.wall) + " (it reaches x = " + fmt(lo) +
+                  "); move its center to x > " + fmt(s.cells[i].center.x() + s.wall - lo));
+    if (s.walls == "two" && (lo <= -0.5 * s.gap || hi >= 0.5 * s.gap))
+      throw Error(where(i) + ": the cell crosses a wall (it spans x = " + fmt(lo) + " ... " + fmt(hi) + ", walls at +-" +
+                  fmt(0.5 * s.gap) + "); move its center towards x = 0 or widen [domain] gap");
+    if (s.lateral == "periodic" && (b.sizes().y() >= s.box_y || b.sizes().z() >= s.box_z))
+      throw Error(where(i) + ": the cell (extent " + fmt(b.sizes().y()) + " x " + fmt(b.sizes().z()) +
+                  " in y, z) does not fit in the periodic box " + fmt(s.box_y) + " x " + fmt(s.box_z) + "; enlarge [domain] box");
+  }
+  // overlaps: a grid point of one cell inside another (closest point with negative distance)
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    for (std::size_t j = 0; j < shapes.size(); ++j) {
+      if (i == j || !boxes[i].intersects(boxes[j])) continue;
+      const surface::Surface si(tr, shapes[i]);
+      const sh::ShVector xr = surface::rotate_for_closest_point(shapes[j]);
+      const surface::Surface sj(tr, shapes[j]);
+      for (Eigen::Index k = 0; k < si.position()[0].size(); ++k) {
+        const Eigen::Vector3d t(si.position()[0](k), si.position()[1](k), si.position()[2](k));
+        if (!boxes[j].contains(t)) continue;
+        Eigen::Index nearest = 0;
+        double best = 1e300;
+        for (Eigen::Index q = 0; q < sj.position()[0].size(); ++q) {
+          const double d = (Eigen::Vector3d(sj.position()[0](q), sj.position()[1](q), sj.position()[2](q)) - t).squaredNorm();
+          if (d < best) best = d, nearest = q;
+        }
+        const int a = int(nearest) / tr.grid().nlon(), b = int(nearest) % tr.grid().nlon();
+        const surface::ClosestPoint cp = surface::closest_point(shapes[j], t, tr.grid().theta(a), tr.grid().phi(b), &xr);
+        if (cp.distance < 0)
+          throw Error(where(i) + ": the cell overlaps cell " + std::to_string(j + 1) + " (line " +
+                      std::to_string(s.cells[j].line) + "); move the centers further apart");
+      }
+    }
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw Error(name + ":" + std::to_string(e.source().begin.line) + ": not valid TOML: " + std::string(e.description()));
+  }
+  Scene s;
+  s.file = name;
+  const Reader top(root, name, "scene", {"domain", "flow", "cell", "numerics", "output", "units"}, 1);  // unknown tables
+
+  const Reader dom(sub_table(root, "domain", name), name, "[domain]", {"walls", "wall", "gap", "lateral", "box"}, 1);
+  s.walls = dom.choice("walls", "none", {"none", "one", "two"});
+  s.wall = dom.number("wall", 0.0, -1e6, 1e6);
+  if (s.walls == "two") {
+    if (!dom.has("gap")) dom.fail("gap", "two walls need the gap W (in units of R), e.g. gap = 3.0");
+    s.gap = dom.number("gap", 0.0, 0.0, 1e6, true);
+  } else if (dom.has("gap")) {
+    dom.fail("gap", "a gap applies only to walls = \"two\"");
+  }
+  s.lateral = dom.choice("lateral", "unbounded", {"unbounded", "periodic"});
+  if (s.lateral == "periodic") {
+    if (!dom.has("box")) dom.fail("box", "a periodic domain needs its box, e.g. box = [18.0, 36.0] (L_y, L_z)");
+    const auto b = dom.numbers("box", 2, {0, 0});
+    s.box_y = b[0];
+    s.box_z = b[1];
+    if (!(s.box_y > 0 && s.box_z > 0)) dom.fail("box", "box lengths must be positive");
+  }
+
+  const Reader flow(sub_table(root, "flow", name), name, "[flow]", {"shear_rate"}, 1);
+  s.shear_rate = flow.number("shear_rate", 1.0, -1e6, 1e6);
+
+  const Reader units(sub_table(root, "units", name), name, "[units]", {"system"}, 1);
+  units.choice("system", "dimensionless", {"dimensionless"});
+
+  const Reader num(sub_table(root, "numerics", name), name, "[numerics]",
+                   {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular"}, 1);
+  s.numerics.p = num.integer("p", 12, 4, 64);
+  s.numerics.upsample = num.integer("upsample", 2, 1, 4);
+  if (s.numerics.p * s.numerics.upsample > 128)
+    num.fail("upsample", "p x upsample = " + std::to_string(s.numerics.p * s.numerics.upsample) +
+                             " exceeds 128; lower p or upsample");
+  s.numerics.integrator = num.choice("integrator", "rk4", {"heun", "rk4", "adaptive"});
+  s.numerics.dt = num.number("dt", 0.005, 0.0, 10.0, true);
+  s.numerics.tolerance = num.number("tolerance", 1e-4, 0.0, 0.1, true);
+  s.numerics.t_end = num.number("t_end", 1.0, 0.0, 1e7, true);
+  s.numerics.gmres_rtol = num.number("gmres_rtol", 1e-10, 0.0, 1e-2, true);
+  s.numerics.near_singular = num.boolean("near_singular", true);
+
+  const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every"}, 1);
+  s.output.every = out.number("every", 0.1, 0.0, 1e7, true);
+  s.output.checkpoint_every = out.number("checkpoint_every", 1.0, 0.0, 1e7, true);
+
+  // cells
+  const toml::node* cn = root.get("cell");
+  if (!cn) throw Error(name + ":1: no [[cell]] given; a scene needs at least one cell (see docs/user-guide.md)");
+  const toml::array* cells = cn->as_array();
+  if (!cells) throw Error(name + ":" + std::to_string(cn->source().begin.line) + ": cell: write cells as [[cell]] tables");
+  for (const auto& node : *cells) {
+    const toml::table* ct = node.as_table();
+    if (!ct) throw Error(name + ":" + std::to_string(node.source().begin.line) + ": cell: write cells as [[cell]] tables");
+    const int line = int(ct->source().begin.line);
+    const Reader c(*ct, name, "[[cell]]",
+                   {"model", "reduced_volume", "law", "Ca", "C", "Ca_seed", "kappa_alpha_over_kappa_s", "bending",
+                    "spontaneous_curvature", "viscosity_ratio", "center", "axis"},
+                   line);
+    CellConfig cc;
+    cc.line = line;
+    if (!c.has("model")) c.fail("model", "each cell needs a model: \"capsule\", \"rbc\", \"drop\" or \"rigid\"");
+    cc.model = c.choice("model", "", {"capsule", "rbc", "drop", "rigid"});
+    const double nu_def = cc.model == "capsule" ? 0.98 : cc.model == "rbc" ? 0.64 : 1.0;
+    if (cc.model == "rbc") cc.reduced_volume = c.number("reduced_volume", nu_def, 0.3, 0.74);
+    else cc.reduced_volume = c.number("reduced_volume", nu_def, 0.0, 1.0, true);
+    const bool elastic = cc.model == "capsule" || cc.model == "rbc";
+    if (elastic) {
+      cc.law = c.choice("law", "skalak", {"skalak", "neo-hookean"});
+      if (c.has("Ca_seed")) {
+        if (c.has("Ca")) c.fail("Ca_seed", "give either Ca (with G_s) or Ca_seed (the paper's, with kappa_s), not both");
+        cc.from_seed = true;
+        cc.Ca_seed = c.number("Ca_seed", 0.05, 0.0, 1e3, true);
+        cc.kappa_ratio = c.number("kappa_alpha_over_kappa_s", 200.0, 0.0, 1e6, true);
+        if (c.has("C")) c.fail("C", "with Ca_seed the area-dilation ratio is kappa_alpha_over_kappa_s; remove C");
+        const membrane::SkalakModuli m = membrane::from_seed({1.0, cc.kappa_ratio, 0.0});
+        cc.Ca = membrane::capillary_from_seed(cc.Ca_seed);
+        cc.C = m.C;
+      } else {
+        if (!c.has("Ca")) c.fail("Ca", "an elastic cell needs its capillary number Ca = mu gamma_dot R/G_s (or Ca_seed)");
+        cc.Ca = c.number("Ca", 0.1, 0.0, 1e3, true);
+        if (c.has("kappa_alpha_over_kappa_s")) c.fail("kappa_alpha_over_kappa_s", "use it with Ca_seed; with Ca, set C");
+        cc.C = c.number("C", cc.law == "skalak" ? 1.0 : 0.0, -0.5, 1e6, true);
+        if (cc.law == "neo-hookean" && c.has("C")) c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
+      }
+      cc.bending = c.number("bending", 0.0, 0.0, 1e6);
+      cc.spontaneous_curvature = c.number("spontaneous_curvature", 0.0, -1e3, 1e3);
+    } else {
+      for (const char* k : {"law", "C", "Ca_seed", "kappa_alpha_over_kappa_s", "bending", "spontaneous_curvature"})
+        if (c.has(k)) c.fail(k, "does not apply to a " + cc.model + " (only to capsules and RBCs)");
+      if (cc.model == "drop") {
+        if (!c.has("Ca")) c.fail("Ca", "a drop needs its capillary number Ca = mu gamma_dot R/sigma");
+        cc.Ca = c.number("Ca", 0.1, 0.0, 1e3, true);
+      } else if (c.has("Ca")) {
+        c.fail("Ca", "a rigid particle has no capillary number; remove Ca");
+      }
+    }
+    if (cc.model == "rigid" && c.has("viscosity_ratio")) c.fail("viscosity_ratio", "a rigid particle has no viscosity ratio");
+    cc.viscosity_ratio = c.number("viscosity_ratio", 1.0, 0.0, 1e6, true);
+    const auto ctr = c.numbers("center", 3, {0, 0, 0});
+    cc.center = Eigen::Vector3d(ctr[0], ctr[1], ctr[2]);
+    const auto ax = c.numbers("axis", 3, {0, 0, 1});
+    cc.axis = Eigen::Vector3d(ax[0], ax[1], ax[2]);
+    if (cc.axis.norm() == 0) c.fail("axis", "the axis must be a nonzero vector");
+    if (cc.model == "rbc" && s.numerics.p < 6)
+      num.fail("p", "RBC shapes need p >= 6 (the Evans-Fung surface has degree 5)");
+    s.cells.push_back(cc);
+  }
+  validate_geometry(s);
+  if (s.walls == "two") throw Error(name + ":" + std::to_string(dom.line_of("walls")) +
+                                    ": [domain] walls: the two-wall kernel is not implemented in this version; use \"none\" or \"one\"");
+  if (s.lateral == "periodic")
+    throw Error(name + ":" + std::to_string(dom.line_of("lateral")) +
+                ": [domain] lateral: periodic boxes are not implemented in this version; use \"unbounded\"");
+  return s;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read the scene file '" + path + "' (does it exist?)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path);
+}
+
+std::vector<std::string> active_effects(const Scene& s) {
+  std::vector<std::string> e;
+  e.push_back(s.walls == "none" ? "unbounded shear flow (free-space kernel)"
+              : s.walls == "one" ? "one wall at x = " + fmt(s.wall) + " (Blake kernel)"
+                                 : "two walls, gap " + fmt(s.gap));
+  if (s.lateral == "periodic") e.push_back("lateral periodicity " + fmt(s.box_y) + " x " + fmt(s.box_z));
+  bool contrast = false, rigid = false, elastic = false, area = false, bend = false, tension = false;
+  for (const auto& c : s.cells) {
+    contrast = contrast || (c.model != "rigid" && c.viscosity_ratio != 1.0);
+    rigid = rigid || c.model == "rigid";
+    elastic = elastic || c.model == "capsule" || c.model == "rbc";
+    area = area || ((c.model == "capsule" || c.model == "rbc") && c.law == "skalak");
+    bend = bend || c.bending > 0;
+    tension = tension || c.model == "drop";
+  }
+  if (elastic) e.push_back("shear elasticity");
+  if (area) e.push_back("area dilation (Skalak)");
+  if (bend) e.push_back("bending (Helfrich)");
+  if (tension) e.push_back("surface tension (drops)");
+  if (contrast) e.push_back("viscosity contrast (double layer, GMRES)");
+  if (rigid) e.push_back("rigid particles (completed double layer, GMRES)");
+  if (s.cells.size() > 1) e.push_back("cell-cell interactions (" + std::to_string(s.cells.size()) + " cells)");
+  if (!contrast && !rigid) e.push_back("no linear solve: every velocity is an explicit integral");
+  return e;
+}
+
+std::string describe(const Scene& s) {
+  std::ostringstream o;
+  o << "scene " << s.file << "\n";
+  o << "domain: walls = " << s.walls;
+  if (s.walls == "one") o << " at x = " << s.wall << " (fluid at x > " << s.wall << ")";
+  if (s.walls == "two") o << ", gap W = " << s.gap << " R";
+  o << ", lateral " << s.lateral << "\n";
+  o << "flow: shear rate " << s.shear_rate << " (u = shear_rate x e_z); units: R = 1, 1/shear rate, mu = 1\n";
+  o << "numerics: p = " << s.numerics.p << ", evaluation grids of order " << s.numerics.p * s.numerics.upsample
+    << ", integrator " << s.numerics.integrator << ", dt = " << s.numerics.dt;
+  if (s.numerics.integrator == "adaptive") o << ", tolerance " << s.numerics.tolerance;
+  o << ", t_end = " << s.numerics.t_end << ", GMRES rtol " << s.numerics.gmres_rtol
+    << ", near-singular " << (s.numerics.near_singular ? "on" : "off") << "\n";
+  o << "output: every " << s.output.every << ", checkpoints every " << s.output.checkpoint_every << "\n";
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    const CellConfig& c = s.cells[i];
+    o << "cell " << i + 1 << " (line " << c.line << "): " << c.model << ", reduced volume " << c.reduced_volume
+      << ", center (" << c.center.x() << ", " << c.center.y() << ", " << c.center.z() << ")";
+    if (c.model == "capsule" || c.model == "rbc") {
+      o << ", " << c.law << " Ca = " << c.Ca;
+      if (c.law == "skalak") o << ", C = " << c.C;
+      if (c.bending > 0) o << ", kb = " << c.bending;
+    }
+    if (c.model == "drop") o << ", Ca = " << c.Ca;
+    if (c.model != "rigid") o << ", lambda = " << c.viscosity_ratio;
+    o << "\n";
+    if (c.from_seed) o << membrane::describe_seed_conversion({1.0, c.kappa_ratio, 0.0}, c.Ca_seed);
+  }
+  if (s.walls == "one") {
+    double hmin = 1e300;
+    for (const auto& c : s.cells) hmin = std::min(hmin, c.center.x() - s.wall);
+    o << "dimensionless groups: R/h (closest cell) = " << 1.0 / hmin << "\n";
+  }
+  o << "active effects:\n";
+  for (const auto& e : active_effects(s)) o << "  " << e << "\n";
+  return o.str();
+}
+
+}  // namespace bics::scene

@@ -1,0 +1,85 @@
+// Scene parsing and validation: every bad input gets one message naming file, line, key and fix.
+#include <catch2/catch.hpp>
+
+#include "bics/scene/scene.hpp"
+#include "bics/util/error.hpp"
+
+using namespace bics;
+using Catch::Contains;
+
+namespace {
+const std::string capsule = R"(
+[[cell]]
+model = "capsule"
+Ca = 0.1
+)";
+scene::Scene parse(const std::string& text) { return scene::parse_scene(text, "test.toml"); }
+}  // namespace
+
+TEST_CASE("Scene: a minimal scene resolves to documented defaults", "[scene]") {
+  const scene::Scene s = parse(capsule);
+  REQUIRE(s.cells.size() == 1);
+  CHECK(s.walls == "none");
+  CHECK(s.shear_rate == 1.0);
+  CHECK(s.cells[0].reduced_volume == 0.98);
+  CHECK(s.cells[0].law == "skalak");
+  CHECK(s.cells[0].C == 1.0);
+  CHECK(s.numerics.p == 12);
+  CHECK(s.numerics.integrator == "rk4");
+  const auto e = scene::active_effects(s);
+  CHECK(std::find(e.begin(), e.end(), "no linear solve: every velocity is an explicit integral") != e.end());
+  for (const auto& x : e) CHECK_THAT(x, !Contains("cell-cell"));
+}
+
+TEST_CASE("Scene: the paper's parameters are converted explicitly and printed", "[scene]") {
+  const scene::Scene s = parse(R"(
+[[cell]]
+model = "capsule"
+Ca_seed = 0.05
+kappa_alpha_over_kappa_s = 200
+)");
+  CHECK(s.cells[0].Ca == Approx(0.15));
+  CHECK(s.cells[0].C == 200.0);
+  CHECK_THAT(scene::describe(s), Contains("Ca = mu gamma_dot R/G_s = 0.15") && Contains("G_s = kappa_s/3"));
+}
+
+TEST_CASE("Scene: unknown keys get a did-you-mean with file and line", "[scene]") {
+  CHECK_THROWS_WITH(parse("[flow]\nshear_rat = 2.0\n" + capsule), Contains("test.toml:2:") && Contains("did you mean 'shear_rate'"));
+  CHECK_THROWS_WITH(parse("[numerix]\np = 8\n" + capsule), Contains("did you mean 'numerics'"));
+  CHECK_THROWS_WITH(parse(capsule + "centre = [0, 0, 0]\n"), Contains("did you mean 'center'"));
+}
+
+TEST_CASE("Scene: wrong types and out-of-range values name the key and the allowed range", "[scene]") {
+  CHECK_THROWS_WITH(parse("[numerics]\np = \"twelve\"\n" + capsule), Contains("[numerics] p: expected a whole number"));
+  CHECK_THROWS_WITH(parse("[numerics]\np = 2\n" + capsule), Contains("out of range; use 4 ... 64"));
+  CHECK_THROWS_WITH(parse("[numerics]\ndt = -0.1\n" + capsule), Contains("[numerics] dt: value -0.1 is out of range"));
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa = -1\n"), Contains("test.toml:3: [[cell]] Ca"));
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"blob\"\n"), Contains("'blob' is not one of"));
+  CHECK_THROWS_WITH(parse("[domain]\nwalls = \"three\"\n" + capsule), Contains("[domain] walls"));
+  CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"euler\"\n" + capsule), Contains("\"rk4\""));
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\n"), Contains("needs its capillary number"));
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"rigid\"\nCa = 0.1\n"), Contains("rigid particle has no capillary number"));
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa = 0.1\nCa_seed = 0.05\n"), Contains("not both"));
+  CHECK_THROWS_WITH(parse("[domain]\n"), Contains("no [[cell]]"));
+  CHECK_THROWS_WITH(parse("[domain\nwalls = 1\n"), Contains("not valid TOML"));
+}
+
+TEST_CASE("Scene: cells crossing a wall and overlapping cells are refused with the fix", "[scene]") {
+  CHECK_THROWS_WITH(parse("[domain]\nwalls = \"one\"\nwall = 0.0\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [0.5, 0, 0]\n"),
+                    Contains("crosses the wall") && Contains("move its center to x >"));
+  CHECK_NOTHROW(parse("[domain]\nwalls = \"one\"\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [1.2, 0, 0]\n"));
+  const std::string two = "[[cell]]\nmodel = \"capsule\"\nCa = 0.1\ncenter = [0, 0, 0]\n"
+                          "[[cell]]\nmodel = \"capsule\"\nCa = 0.1\ncenter = [0, 0, ";
+  CHECK_THROWS_WITH(parse(two + "1.5]\n"), Contains("overlaps cell 2") && Contains("further apart"));
+  const scene::Scene ok = parse(two + "2.8]\n");  // the prolate capsules' axes lie along z: 2 x 1.21 < 2.8
+  const auto e = scene::active_effects(ok);
+  CHECK(std::find(e.begin(), e.end(), "cell-cell interactions (2 cells)") != e.end());
+}
+
+TEST_CASE("Scene: resolution and box checks", "[scene]") {
+  CHECK_THROWS_WITH(parse("[numerics]\np = 4\n[[cell]]\nmodel = \"rbc\"\nCa = 0.1\n"), Contains("RBC shapes need p >= 6"));
+  CHECK_THROWS_WITH(parse("[numerics]\np = 48\nupsample = 3\n" + capsule), Contains("exceeds 128"));
+  CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\nbox = [1.5, 20]\n" + capsule), Contains("does not fit in the periodic box"));
+  CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\n" + capsule), Contains("needs its box"));
+  CHECK_THROWS_WITH(parse("[domain]\nwalls = \"two\"\n" + capsule), Contains("need the gap"));
+}
