@@ -49,6 +49,7 @@ add_library(bics_core
   src/util/error.cpp
   src/util/petsc_env.cpp
   src/util/log.cpp
+  src/util/mpi.cpp
   src/sh/legendre.cpp
   src/sh/grid.cpp
   src/sh/coeffs.cpp
@@ -70,6 +71,8 @@ add_library(bics_core
   src/solver/simulation.cpp
   src/diagnostics/shape.cpp
   src/scene/scene.cpp
+  src/scene/build.cpp
+  src/io/checkpoint.cpp
 )
 target_include_directories(bics_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
@@ -79,7 +82,7 @@ target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig:
 # ---- the command line -----------------------------------------------------------------
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
                apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/green.cpp
-               apps/check.cpp)
+               apps/check.cpp apps/run.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings)
 
 if(BICS_BUILD_TESTS)

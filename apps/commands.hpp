@@ -15,5 +15,6 @@ int accuracy_quadrature(const Args& args);
 int accuracy_capsule(const Args& args);
 int green(const Args& args);
 int check(const Args& args);
+int run(const Args& args);
 
 }  // namespace bics::app

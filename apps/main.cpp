@@ -25,6 +25,8 @@ const char* usage =
     "usage: bics COMMAND [ARGS] [PETSc options]\n"
     "\n"
     "commands:\n"
+    "  run SCENE [-o DIR] [--overwrite|--resume] [--max-steps N]\n"
+    "                           run a scene: diagnostics.csv, summary.json, checkpoints\n"
     "  check SCENE              validate a scene, print its parameters and active effects\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule\n"
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
     if (cmd == "accuracy") return bics::app::accuracy(args);
     if (cmd == "green") return bics::app::green(args);
     if (cmd == "check") return bics::app::check(args);
+    if (cmd == "run") return bics::app::run(args);
     if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), usage);
     return 2;
   } catch (const bics::Error& e) {

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Set up, build and run the main job (README's first command).
-# Until `bics run` lands this is the surface accuracy study; it then becomes the default scene.
+# Set up, build and run the main job (README's first command): the default scene
+# data/scenes/default.toml into out/default (replacing an earlier run there), then plot dZ(t), dX(t).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-build/release/bics accuracy surface "$@"
+build/release/bics run data/scenes/default.toml -o out/default --overwrite "$@"
+/usr/bin/python3 scripts/plot_pair.py out/default/diagnostics.csv out/default/pair.png

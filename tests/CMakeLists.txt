@@ -63,5 +63,9 @@ foreach(scene capsule-shear drop-wall)
 endforeach()
 add_test(NAME "cli:check-missing-file" COMMAND bics check ${PROJECT_SOURCE_DIR}/data/scenes/no-such-scene.toml)
 set_tests_properties("cli:check-missing-file" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)
+# bics run end to end: outputs, no silent overwrite, resume (at np = 2) equal to the uninterrupted run
+add_test(NAME "cases:run-resume" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/run_resume.sh $<TARGET_FILE:bics> ${MPIEXEC_EXECUTABLE})
+set_tests_properties("cases:run-resume" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "run_resume: all checks passed")
 add_test(NAME "cli:unknown-study" COMMAND bics accuracy nosuchstudy)
 set_tests_properties("cli:unknown-study" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)

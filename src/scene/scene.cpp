@@ -151,18 +151,6 @@ const toml::table& sub_table(const toml::table& root, const std::string& name, c
   return *n->as_table();
 }
 
-Eigen::Matrix3d rotation_to(const Eigen::Vector3d& axis) {
-  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
-}
-
-sh::ShVector reference_shape(const CellConfig& c, int p) {
-  sh::ShVector x;
-  if (c.model == "rbc") x = surface::shapes::rbc_reference(p, c.reduced_volume);
-  else if (c.reduced_volume < 1.0) x = surface::shapes::capsule_reference(p, c.reduced_volume);
-  else x = surface::shapes::sphere(p);
-  return surface::shapes::transformed(x, rotation_to(c.axis), c.center);
-}
-
 void validate_geometry(const Scene& s) {
   const int p = s.numerics.p;
   sh::ShTransform tr(p);
@@ -170,7 +158,7 @@ void validate_geometry(const Scene& s) {
   std::vector<Eigen::AlignedBox3d> boxes;
   auto where = [&](std::size_t i) { return s.file + ":" + std::to_string(s.cells[i].line) + ": [[cell]] " + std::to_string(i + 1); };
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
-    shapes.push_back(reference_shape(s.cells[i], p));
+    shapes.push_back(initial_shape(s.cells[i], p));
     const surface::Surface sf(tr, shapes.back());
     Eigen::AlignedBox3d b;
     for (Eigen::Index j = 0; j < sf.position()[0].size(); ++j)
@@ -244,7 +232,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   }
 
   const Reader flow(sub_table(root, "flow", name), name, "[flow]", {"shear_rate"}, 1);
-  s.shear_rate = flow.number("shear_rate", 1.0, -1e6, 1e6);
+  s.shear_rate = flow.number("shear_rate", 1.0, 0.0, 1e6, true);
 
   const Reader units(sub_table(root, "units", name), name, "[units]", {"system"}, 1);
   units.choice("system", "dimensionless", {"dimensionless"});
@@ -336,6 +324,15 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     throw Error(name + ":" + std::to_string(dom.line_of("lateral")) +
                 ": [domain] lateral: periodic boxes are not implemented in this version; use \"unbounded\"");
   return s;
+}
+
+sh::ShVector initial_shape(const CellConfig& c, int p) {
+  sh::ShVector x;
+  if (c.model == "rbc") x = surface::shapes::rbc_reference(p, c.reduced_volume);
+  else if (c.reduced_volume < 1.0) x = surface::shapes::capsule_reference(p, c.reduced_volume);
+  else x = surface::shapes::sphere(p);
+  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), c.axis.normalized()).toRotationMatrix();
+  return surface::shapes::transformed(x, R, c.center);
 }
 
 Scene load_scene(const std::string& path) {

@@ -8,7 +8,7 @@
 namespace bics::solver {
 
 Simulation::Simulation(CellModel& model, std::vector<sh::ShVector> x0, SimulationOptions o)
-    : model_(model), x_(std::move(x0)), o_(std::move(o)), adaptive_(o_.adaptive), tp_(x_.at(0)[0].p), dt_(o_.dt) {
+    : model_(model), x_(std::move(x0)), o_(std::move(o)), adaptive_(o_.adaptive), tp_(model.order()), dt_(o_.dt) {
   require(o_.dt > 0, "time step dt must be positive");
   require(x_.size() == model.size(), "simulation: one initial shape per cell");
   for (const auto& x : x_) {
@@ -48,6 +48,21 @@ void Simulation::step(double until) {
   check_conservation();
 }
 
+void Simulation::restore(double t, int steps, double dt, std::vector<sh::ShVector> x, std::vector<double> V0,
+                         std::vector<double> A0) {
+  require(x.size() == x_.size() && V0.size() == x_.size() && A0.size() == x_.size(),
+          "restart: the checkpoint holds " + std::to_string(x.size()) + " cells, the scene " + std::to_string(x_.size()));
+  for (const auto& c : x)
+    require(c[0].p == tp_.order(), "restart: the checkpoint's order p differs from the scene's");
+  t_ = t;
+  steps_ = steps;
+  dt_ = dt;
+  x_ = std::move(x);
+  V0_ = std::move(V0);
+  A0_ = std::move(A0);
+  check_conservation();
+}
+
 void Simulation::check_conservation() {
   for (std::size_t i = 0; i < x_.size(); ++i) {
     surface::Surface s(tp_, x_[i]);
@@ -74,6 +89,11 @@ void Simulation::check_conservation() {
       V = Vnew;
     }
     drift_[i].volume_error = V / V0_[i] - 1;
+    if (std::abs(drift_[i].volume_error) > o_.volume_error_limit)
+      throw Error("the run went unstable at t = " + std::to_string(t_) + " (step " + std::to_string(steps_) + "): cell " +
+                  std::to_string(i) + " changed its volume by " + std::to_string(100 * drift_[i].volume_error) +
+                  "%; the step is beyond the explicit stability limit of the membrane (stiff for large area moduli C "
+                  "and small Ca): reduce dt or use the adaptive integrator");
     drift_[i].area_error = s.area() / A0_[i] - 1;
   }
 }

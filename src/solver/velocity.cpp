@@ -6,23 +6,14 @@
 
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
+#include "bics/util/mpi.hpp"
 
 namespace bics::solver {
 
 namespace {
 constexpr double inv8pi = 1.0 / (8.0 * std::numbers::pi);
 
-// Concatenate per-rank arrays of doubles over all ranks (same order on every rank).
-std::vector<double> allgather(const double* data, int n, MPI_Comm comm) {
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  std::vector<int> counts(size), displs(size, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  std::vector<double> all(displs.back() + counts.back());
-  MPI_Allgatherv(data, n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
-  return all;
-}
+using mpi::allgather;
 
 Points allgather_rows(const Points& local, MPI_Comm comm) {
   int size = 1;

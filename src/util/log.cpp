@@ -39,4 +39,16 @@ int count(const char* name) {
   return info.count;
 }
 
+std::vector<std::pair<std::string, double>> times() {
+  std::vector<std::pair<std::string, double>> out;
+  PetscBool active = PETSC_FALSE;
+  PetscLogIsActive(&active);
+  if (!active) return out;
+  for (const auto& [name, e] : registry()) {
+    PetscEventPerfInfo info;
+    if (PetscLogEventGetPerfInfo(0, e, &info) == 0) out.emplace_back(name, info.time);
+  }
+  return out;
+}
+
 }  // namespace bics::log

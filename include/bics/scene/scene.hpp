@@ -3,6 +3,8 @@
 // is computed. Every problem is reported as one bics::Error naming the file, line and key and
 // saying how to fix it (docs/user-guide.md lists every key).
 #include <Eigen/Core>
+
+#include "bics/sh/coeffs.hpp"
 #include <string>
 #include <vector>
 
@@ -61,6 +63,10 @@ Scene parse_scene(const std::string& text, const std::string& name);
 
 /// Resolved parameters, dimensionless groups and active effects, as `bics check` prints them.
 std::string describe(const Scene& s);
+
+/// The initial (stress-free reference) shape of a cell at order p: its model's reference shape,
+/// symmetry axis turned to `axis`, centroid at `center`.
+sh::ShVector initial_shape(const CellConfig& c, int p);
 
 /// The effects a scene activates (physics.md section 9), in words.
 std::vector<std::string> active_effects(const Scene& s);

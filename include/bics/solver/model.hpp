@@ -20,6 +20,8 @@ class CellModel {
   CellModel(VelocitySolver& solver, std::vector<CellSpec> cells);
 
   std::size_t size() const { return cells_.size(); }
+  /// Order p of the cell shapes.
+  int order() const { return solver_.discretization().p; }
   const CellSpec& cell(std::size_t i) const { return cells_[i]; }
   /// Loads (order p) of the cells with shapes x.
   std::vector<sh::ShVector> loads(const std::vector<sh::ShVector>& x) const;

@@ -18,6 +18,7 @@ struct SimulationOptions {
   AdaptiveOptions adaptive;             // used by Adaptive23
   double volume_correction_above = 0;   // > 0: correct a cell whose |dV/V0| exceeds this
   std::function<double(int, int)> filter;  // optional filter sigma(l, p) applied after every step
+  double volume_error_limit = 0.05;     // |dV/V0| beyond this stops the run as unstable
 };
 
 /// Conservation record of one cell after a step.
@@ -38,6 +39,13 @@ class Simulation {
   double last_dt() const { return last_dt_; }
   const std::vector<sh::ShVector>& shapes() const { return x_; }
   const std::vector<Drift>& drift() const { return drift_; }
+  /// The step size the next step will try (adaptive) or use (fixed).
+  double next_dt() const { return dt_; }
+  const std::vector<double>& initial_volumes() const { return V0_; }
+  const std::vector<double>& initial_areas() const { return A0_; }
+  /// Continues a run from a checkpoint: state, time, step count, next dt and the initial volumes and
+  /// areas the drift is measured against.
+  void restore(double t, int steps, double dt, std::vector<sh::ShVector> x, std::vector<double> V0, std::vector<double> A0);
   /// One line per event (volume corrections), for the run log.
   const std::vector<std::string>& log() const { return log_; }
 

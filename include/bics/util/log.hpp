@@ -2,6 +2,10 @@
 // PETSc log events for bics' own work, so -log_view shows where the time goes.
 #include <petsclog.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace bics::log {
 
 /// The PETSc event of this name, registered on first use under the class "bics".
@@ -21,5 +25,8 @@ class Scope {
 
 /// How many times the event ran on this rank in the main stage (0 when logging is off).
 int count(const char* name);
+
+/// Wall time (s) spent in each bics event on this rank, by name (empty when logging is off).
+std::vector<std::pair<std::string, double>> times();
 
 }  // namespace bics::log

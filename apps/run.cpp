@@ -1,0 +1,268 @@
+// bics run SCENE [-o DIR] [--overwrite | --resume] [--max-steps N] [PETSc options]
+//
+// Runs a scene and writes into DIR (default out/<scene name>):
+//   diagnostics.csv   time series, one row per output time (columns: docs/user-guide.md)
+//   summary.json      resolved parameters, final per-cell diagnostics, timing by stage, version
+//   checkpoint-*.h5   the last two checkpoints; --resume continues from the newest
+// A finished run (summary.json present) is never overwritten without --overwrite; an unfinished
+// one is continued with --resume. --max-steps N stops after N steps with a checkpoint (for batch
+// systems with wall-time limits). Nothing is written before the scene has been validated.
+#include <petscsys.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bics/diagnostics/shape.hpp"
+#include "bics/io/checkpoint.hpp"
+#include "bics/scene/build.hpp"
+#include "bics/util/error.hpp"
+#include "bics/util/log.hpp"
+#include "bics/util/mpi.hpp"
+#include "bics/version.hpp"
+#include "commands.hpp"
+
+namespace bics::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CellRow {
+  double x, y, z, D, angle, dV, dA;
+};
+
+// Diagnostics of this rank's cells gathered on every rank, in global order.
+std::vector<CellRow> gather_rows(const std::vector<CellRow>& local, MPI_Comm comm) {
+  const std::vector<double> all = mpi::allgather(reinterpret_cast<const double*>(local.data()), int(local.size() * 7), comm);
+  std::vector<CellRow> out(all.size() / 7);
+  std::copy(all.begin(), all.end(), reinterpret_cast<double*>(out.data()));
+  return out;
+}
+
+std::vector<sh::ShVector> gather_shapes(const std::vector<sh::ShVector>& local, int p, MPI_Comm comm) {
+  std::vector<double> buf;
+  for (const auto& x : local)
+    for (const auto& c : x)
+      for (Eigen::Index j = 0; j < c.c.size(); ++j) buf.push_back(c.c[j].real()), buf.push_back(c.c[j].imag());
+  const std::vector<double> all = mpi::allgather(buf, comm);
+  const std::size_t per = 3 * sh::num_lm(p) * 2;
+  std::vector<sh::ShVector> out(all.size() / per, {sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)});
+  std::size_t k = 0;
+  for (auto& x : out)
+    for (auto& c : x)
+      for (Eigen::Index j = 0; j < c.c.size(); ++j, k += 2) c.c[j] = {all[k], all[k + 1]};
+  return out;
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\', o += c;
+    else if (c == '\n') o += "\\n";
+    else o += c;
+  }
+  return o;
+}
+
+std::vector<fs::path> checkpoints(const fs::path& dir) {
+  std::vector<fs::path> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("checkpoint-", 0) == 0 && e.path().extension() == ".h5") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+int run(const Args& args) {
+  std::string scene_path, out_dir;
+  bool overwrite = false, resume = false;
+  long max_steps = -1;
+  const std::string usage = "usage: bics run SCENE [-o DIR] [--overwrite | --resume] [--max-steps N]";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-o" || a == "--output") {
+      require(i + 1 < args.size(), "-o needs a directory; " + usage);
+      out_dir = args[++i];
+    } else if (a == "--overwrite") overwrite = true;
+    else if (a == "--resume") resume = true;
+    else if (a == "--max-steps") {
+      require(i + 1 < args.size(), "--max-steps needs a number; " + usage);
+      max_steps = std::stol(args[++i]);
+    } else if (a.rfind("--", 0) == 0) throw Error("bics run: unknown option '" + a + "'; " + usage);
+    else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
+    else if (scene_path.empty()) scene_path = a;
+    else throw Error("bics run takes one scene (got '" + scene_path + "' and '" + a + "'); " + usage);
+  }
+  require(!scene_path.empty(), usage);
+  require(!(overwrite && resume), "--overwrite and --resume exclude each other: continue a run or start it anew");
+  const scene::Scene s = scene::load_scene(scene_path);  // validates; nothing written yet
+  if (out_dir.empty()) out_dir = "out/" + fs::path(scene_path).stem().string();
+  const fs::path dir(out_dir);
+  const bool finished = fs::exists(dir / "summary.json");
+  const auto ckpts = checkpoints(dir);
+  if (resume) require(!ckpts.empty(), "--resume: " + out_dir + " holds no checkpoint to continue from");
+  if (finished && !overwrite && !resume)
+    throw Error(out_dir + " holds a finished run; use --overwrite to replace it or -o for another directory");
+  if (!finished && !ckpts.empty() && !overwrite && !resume)
+    throw Error(out_dir + " holds an unfinished run; use --resume to continue it or --overwrite to start anew");
+
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  PetscLogDefaultBegin();
+  scene::RunModel rm = scene::build(s, comm);
+  solver::Simulation sim(*rm.model, rm.initial, scene::simulation_options(s));
+  const int p = s.numerics.p;
+  const std::size_t ncells = s.cells.size();
+  if (resume) {
+    const io::Checkpoint c = io::read_checkpoint(ckpts.back().string());
+    const int last = rm.first + int(rm.initial.size());
+    sim.restore(c.time, c.step, c.dt, std::vector<sh::ShVector>(c.shapes.begin() + rm.first, c.shapes.begin() + last),
+                std::vector<double>(c.initial_volumes.begin() + rm.first, c.initial_volumes.begin() + last),
+                std::vector<double>(c.initial_areas.begin() + rm.first, c.initial_areas.begin() + last));
+  }
+  if (rank == 0) {
+    fs::create_directories(dir);
+    if (overwrite) {
+      fs::remove(dir / "summary.json");
+      fs::remove(dir / "diagnostics.csv");
+      for (const auto& c : ckpts) fs::remove(c);
+    }
+  }
+  MPI_Barrier(comm);
+
+  // CSV: header, or on resume the rows up to the checkpoint's time
+  const fs::path csv = dir / "diagnostics.csv";
+  std::ofstream out;
+  if (rank == 0) {
+    std::vector<std::string> keep;
+    if (resume && fs::exists(csv)) {
+      std::ifstream in(csv);
+      std::string line;
+      while (std::getline(in, line)) {
+        if (!keep.empty() && std::stod(line.substr(0, line.find(','))) > sim.time() + 1e-12) break;
+        keep.push_back(line);
+      }
+    }
+    out.open(csv, std::ios::trunc);
+    out.precision(12);
+    if (keep.empty()) {
+      out << "t,step,dt,gmres_iterations";
+      for (std::size_t i = 1; i <= ncells; ++i)
+        for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "D", "angle", "volume_error", "area_error"})
+          out << ",cell" << i << "_" << q;
+      if (ncells == 2) out << ",dX,dY,dZ";
+      out << "\n";
+    }
+    for (const auto& l : keep) out << l << "\n";
+  }
+
+  sh::ShTransform tp(p);
+  auto local_rows = [&]() {
+    std::vector<CellRow> rows;
+    for (std::size_t i = 0; i < sim.shapes().size(); ++i) {
+      const surface::Surface sf(tp, sim.shapes()[i]);
+      const Eigen::Vector3d c = sf.centroid();
+      const auto td = diagnostics::taylor_deformation(sf);
+      rows.push_back({c.x(), c.y(), c.z(), td.D, td.angle, sim.drift()[i].volume_error, sim.drift()[i].area_error});
+    }
+    return gather_rows(rows, comm);
+  };
+  auto write_row = [&](const std::vector<CellRow>& now, const std::vector<CellRow>& before, double dt_last) {
+    if (rank != 0) return;
+    out << sim.time() << "," << sim.steps() << "," << dt_last << "," << rm.model->last_iterations();
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      const CellRow& r = now[i];
+      const double h = dt_last > 0 ? dt_last : 1.0;
+      const double vx = before.empty() ? 0.0 : (r.x - before[i].x) / h, vy = before.empty() ? 0.0 : (r.y - before[i].y) / h,
+                   vz = before.empty() ? 0.0 : (r.z - before[i].z) / h;
+      out << "," << r.x << "," << r.y << "," << r.z << "," << vx << "," << vy << "," << vz << "," << r.D << "," << r.angle
+          << "," << r.dV << "," << r.dA;
+    }
+    if (now.size() == 2) out << "," << 0.5 * (now[1].x - now[0].x) << "," << now[1].y - now[0].y << "," << now[1].z - now[0].z;
+    out << "\n";
+    out.flush();
+  };
+  auto write_checkpoint = [&]() {
+    const std::vector<sh::ShVector> all = gather_shapes(sim.shapes(), p, comm);
+    const std::vector<double> V0 = mpi::allgather(sim.initial_volumes(), comm), A0 = mpi::allgather(sim.initial_areas(), comm);
+    if (rank != 0) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "checkpoint-%09d.h5", sim.steps());
+    io::write_checkpoint((dir / name).string(), {sim.time(), sim.next_dt(), sim.steps(), all, V0, A0});
+    auto list = checkpoints(dir);
+    while (list.size() > 2) fs::remove(list.front()), list.erase(list.begin());
+  };
+
+  if (rank == 0) std::printf("%s", scene::describe(s).c_str());
+  if (!resume) write_row(local_rows(), {}, 0.0);
+  const double t_end = s.numerics.t_end, every = s.output.every, ck_every = s.output.checkpoint_every;
+  double next_out = (std::floor(sim.time() / every + 1e-9) + 1) * every;
+  double next_ck = (std::floor(sim.time() / ck_every + 1e-9) + 1) * ck_every;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double t_start = sim.time();
+  long steps_here = 0;
+  bool stopped = false;
+  while (sim.time() < t_end - 1e-12 * std::max(1.0, t_end)) {
+    const double until = std::min({next_out, next_ck, t_end});
+    const bool lands = sim.time() + sim.next_dt() >= until - 1e-9 * sim.next_dt();
+    const std::vector<CellRow> before = lands ? local_rows() : std::vector<CellRow>{};
+    sim.step(until);
+    ++steps_here;
+    if (sim.time() >= next_out - 1e-9 * sim.last_dt() || sim.time() >= t_end - 1e-12) {
+      write_row(local_rows(), before.empty() ? local_rows() : before, sim.last_dt());
+      next_out += every;
+      if (rank == 0) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_end - sim.time());
+        std::fprintf(stderr, "t = %.4g / %.4g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n", sim.time(), t_end,
+                     sim.steps(), sim.last_dt(), rm.model->last_iterations(), el, left);
+      }
+    }
+    if (sim.time() >= next_ck - 1e-9 * sim.last_dt()) {
+      write_checkpoint();
+      next_ck += ck_every;
+    }
+    if (max_steps >= 0 && steps_here >= max_steps) {
+      write_checkpoint();
+      stopped = true;
+      break;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (stopped) {
+    if (rank == 0) std::printf("stopped after %ld steps at t = %.6g; continue with: bics run %s -o %s --resume\n", steps_here,
+                               sim.time(), scene_path.c_str(), out_dir.c_str());
+    return 0;
+  }
+  const std::vector<CellRow> final_rows = local_rows();
+  if (rank == 0) {
+    std::ofstream js(dir / "summary.json");
+    js.precision(12);
+    js << "{\n  \"bics_version\": \"" << bics::version << "\",\n  \"scene\": \"" << json_escape(scene_path) << "\",\n"
+       << "  \"resolved\": \"" << json_escape(scene::describe(s)) << "\",\n"
+       << "  \"t_end\": " << sim.time() << ",\n  \"steps\": " << sim.steps() << ",\n  \"wall_seconds\": " << wall << ",\n"
+       << "  \"cells\": [\n";
+    for (std::size_t i = 0; i < final_rows.size(); ++i) {
+      const CellRow& r = final_rows[i];
+      js << "    {\"centroid\": [" << r.x << ", " << r.y << ", " << r.z << "], \"D\": " << r.D << ", \"angle\": " << r.angle
+         << ", \"volume_error\": " << r.dV << ", \"area_error\": " << r.dA << "}" << (i + 1 < final_rows.size() ? "," : "") << "\n";
+    }
+    js << "  ],\n  \"timing_seconds_rank0\": {";
+    const auto t = log::times();
+    for (std::size_t i = 0; i < t.size(); ++i) js << (i ? ", " : "") << "\"" << t[i].first << "\": " << t[i].second;
+    js << "}\n}\n";
+    std::printf("finished: t = %.6g, %d steps, %.1f s; results in %s\n", sim.time(), sim.steps(), wall, out_dir.c_str());
+  }
+  return 0;
+}
+
+}  // namespace bics::app

@@ -1,0 +1,23 @@
+#pragma once
+// Checkpoints: everything a run needs to continue exactly where it was (HDF5, one file per
+// checkpoint, written by rank 0). The state is the cells' SH coefficients, so a checkpoint taken at
+// any number of ranks restarts at any other.
+#include <string>
+#include <vector>
+
+#include "bics/sh/coeffs.hpp"
+
+namespace bics::io {
+
+struct Checkpoint {
+  double time = 0, dt = 0;
+  int step = 0;
+  std::vector<sh::ShVector> shapes;
+  std::vector<double> initial_volumes, initial_areas;
+};
+
+/// Writes atomically (a temporary file renamed into place).
+void write_checkpoint(const std::string& path, const Checkpoint& c);
+Checkpoint read_checkpoint(const std::string& path);
+
+}  // namespace bics::io

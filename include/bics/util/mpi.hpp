@@ -1,0 +1,15 @@
+#pragma once
+// Small MPI helpers.
+#include <mpi.h>
+
+#include <vector>
+
+namespace bics::mpi {
+
+/// Concatenates every rank's array of doubles, in rank order, on every rank.
+std::vector<double> allgather(const double* data, int n, MPI_Comm comm);
+inline std::vector<double> allgather(const std::vector<double>& v, MPI_Comm comm) {
+  return allgather(v.data(), int(v.size()), comm);
+}
+
+}  // namespace bics::mpi
