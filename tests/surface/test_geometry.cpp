@@ -137,6 +137,23 @@ TEST_CASE("Laplace-Beltrami of the position is 2 H n, converging spectrally on a
   CHECK(err.back() < 1e-11);
 }
 
+TEST_CASE("Laplace-Beltrami of a non-band-limited field converges spectrally", "[surface]") {
+  // on the unit sphere, Lap_s exp(z) = exp(z) (1 - z^2 - 2 z), since Lap_s z = -2 z, |grad_s z|^2 = 1 - z^2
+  std::vector<double> ps, err;
+  for (int p = 4; p <= 20; p += 2) {
+    sh::ShTransform tr(p);
+    const Surface s(tr, shapes::sphere(p));
+    const sh::GridField z = s.position()[2];
+    const sh::GridField lap = s.laplace_beltrami(z.exp());
+    err.push_back((lap - z.exp() * (1.0 - z * z - 2.0 * z)).abs().maxCoeff());
+    ps.push_back(p);
+  }
+  INFO(err.front() << " -> " << err.back());
+  CHECK(bics::test::log10_slope(ps, err, 1e-12) < -0.5);
+  CHECK(bics::test::decays_geometrically(err, 0.5, 1e-11));
+  CHECK(err.back() < 1e-10);
+}
+
 TEST_CASE("Surface gradient of z on the unit sphere is the tangential part of e_z", "[surface]") {
   const int p = 12;
   sh::ShTransform tr(p);
