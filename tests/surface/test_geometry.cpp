@@ -149,7 +149,8 @@ TEST_CASE("Laplace-Beltrami of a non-band-limited field converges spectrally", "
     ps.push_back(p);
   }
   INFO(err.front() << " -> " << err.back());
-  CHECK(bics::test::log10_slope(ps, err, 1e-12) < -0.5);
+  // a second derivative: round-off ~ eps p^2 |f| reaches 1e-12 by p = 20, so the fit stops at 1e-11
+  CHECK(bics::test::log10_slope(ps, err, 1e-11) < -0.5);
   CHECK(bics::test::decays_geometrically(err, 0.5, 1e-11));
   CHECK(err.back() < 1e-10);
 }
