@@ -22,6 +22,7 @@ add_executable(bics_tests
   solver/test_simulation.cpp
   solver/test_wall.cpp
   scene/test_scene.cpp
+  scene/test_effects.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)
