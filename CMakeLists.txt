@@ -66,9 +66,11 @@ add_library(bics_core
   src/quadrature/sources.cpp
   src/quadrature/singular.cpp
   src/quadrature/near.cpp
+  src/solver/krylov.cpp
   src/solver/velocity.cpp
   src/solver/model.cpp
   src/solver/simulation.cpp
+  src/solver/semi_implicit.cpp
   src/diagnostics/shape.cpp
   src/scene/scene.cpp
   src/scene/build.cpp

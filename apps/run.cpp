@@ -119,7 +119,7 @@ int run(const Args& args) {
   MPI_Comm_rank(comm, &rank);
   PetscLogDefaultBegin();
   scene::RunModel rm = scene::build(s, comm);
-  solver::Simulation sim(*rm.model, rm.initial, scene::simulation_options(s));
+  solver::Simulation sim(*rm.model, rm.initial, scene::simulation_options(s), rm.linear.get());
   const int p = s.numerics.p;
   const std::size_t ncells = s.cells.size();
   if (resume) {

@@ -17,6 +17,8 @@ RunModel build(const Scene& s, MPI_Comm comm) {
   d.gmres_rtol = s.numerics.gmres_rtol;
   d.near_singular = s.numerics.near_singular;
   m.solver = std::make_unique<solver::VelocitySolver>(*m.kernel, solver::ShearFlow{s.shear_rate}, d, comm);
+  if (s.numerics.integrator == "semi-implicit")
+    m.linear = std::make_unique<solver::VelocitySolver>(*m.kernel, solver::ShearFlow{0.0}, d, comm);
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -54,6 +56,7 @@ solver::SimulationOptions simulation_options(const Scene& s) {
   o.dt = s.numerics.dt;
   if (s.numerics.integrator == "heun") o.stepper = solver::SimulationOptions::Stepper::Heun2;
   else if (s.numerics.integrator == "rk4") o.stepper = solver::SimulationOptions::Stepper::Classic4;
+  else if (s.numerics.integrator == "semi-implicit") o.stepper = solver::SimulationOptions::Stepper::SemiImplicit;
   else {
     o.stepper = solver::SimulationOptions::Stepper::Adaptive23;
     o.adaptive.rtol = s.numerics.tolerance;

@@ -244,7 +244,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   if (s.numerics.p * s.numerics.upsample > 128)
     num.fail("upsample", "p x upsample = " + std::to_string(s.numerics.p * s.numerics.upsample) +
                              " exceeds 128; lower p or upsample");
-  s.numerics.integrator = num.choice("integrator", "rk4", {"heun", "rk4", "adaptive"});
+  s.numerics.integrator = num.choice("integrator", "rk4", {"heun", "rk4", "adaptive", "semi-implicit"});
   s.numerics.dt = num.number("dt", 0.005, 0.0, 10.0, true);
   s.numerics.tolerance = num.number("tolerance", 1e-4, 0.0, 0.1, true);
   s.numerics.t_end = num.number("t_end", 1.0, 0.0, 1e7, true);
@@ -317,6 +317,11 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       num.fail("p", "RBC shapes need p >= 6 (the Evans-Fung surface has degree 5)");
     s.cells.push_back(cc);
   }
+  if (s.numerics.integrator == "semi-implicit")
+    for (const auto& c : s.cells)
+      if (c.model == "rigid" || c.viscosity_ratio != 1.0)
+        num.fail("integrator", "the semi-implicit scheme handles deformable cells with viscosity_ratio 1 only; "
+                               "use \"rk4\" or \"adaptive\" for cell " + std::to_string(c.line));
   validate_geometry(s);
   if (s.walls == "two") throw Error(name + ":" + std::to_string(dom.line_of("walls")) +
                                     ": [domain] walls: the two-wall kernel is not implemented in this version; use \"none\" or \"one\"");

@@ -7,7 +7,7 @@
 
 namespace bics::solver {
 
-Simulation::Simulation(CellModel& model, std::vector<sh::ShVector> x0, SimulationOptions o)
+Simulation::Simulation(CellModel& model, std::vector<sh::ShVector> x0, SimulationOptions o, VelocitySolver* linear)
     : model_(model), x_(std::move(x0)), o_(std::move(o)), adaptive_(o_.adaptive), tp_(model.order()), dt_(o_.dt) {
   require(o_.dt > 0, "time step dt must be positive");
   require(x_.size() == model.size(), "simulation: one initial shape per cell");
@@ -17,6 +17,10 @@ Simulation::Simulation(CellModel& model, std::vector<sh::ShVector> x0, Simulatio
     A0_.push_back(s.area());
   }
   drift_.assign(x_.size(), Drift{0, 0, false});
+  if (o_.stepper == SimulationOptions::Stepper::SemiImplicit) {
+    require(linear != nullptr, "the semi-implicit stepper needs a linear velocity solver (zero imposed flow)");
+    semi_ = std::make_unique<SemiImplicitEuler>(model, *linear);
+  }
 }
 
 void Simulation::step(double until) {
@@ -24,6 +28,7 @@ void Simulation::step(double until) {
   switch (o_.stepper) {
     case SimulationOptions::Stepper::Heun2: rk_step(RkScheme::Heun2, rhs, t_, dt_, x_); last_dt_ = dt_; break;
     case SimulationOptions::Stepper::Classic4: rk_step(RkScheme::Classic4, rhs, t_, dt_, x_); last_dt_ = dt_; break;
+    case SimulationOptions::Stepper::SemiImplicit: semi_->step(dt_, x_); last_dt_ = dt_; break;
     case SimulationOptions::Stepper::Adaptive23: {
       for (;;) {
         const double tried = std::min(dt_, std::max(until - t_, o_.adaptive.dt_min));

@@ -4,6 +4,7 @@
 #include <map>
 #include <numbers>
 
+#include "bics/solver/krylov.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 #include "bics/util/mpi.hpp"
@@ -166,32 +167,20 @@ const quadrature::NearField& VelocitySolver::near_field(const Cells& cells, int 
   return *cells.near.emplace(gj, std::move(nf)).first->second;
 }
 
-PetscErrorCode VelocitySolver::mult(Mat A, Vec xv, Vec yv) {
-  PetscFunctionBeginUser;
-  VelocitySolver* self = nullptr;
-  PetscCall(MatShellGetContext(A, &self));
-  const Cells& cells = *self->active_;
+void VelocitySolver::apply(const Cells& cells, const double* xa, double* ya) const {
   const std::size_t nc = cells.on_p.size();
-  const PetscScalar* xa = nullptr;
-  PetscScalar* ya = nullptr;
-  PetscCall(VecGetArrayRead(xv, &xa));
-  std::vector<Points> u(nc), out(nc);
+  std::vector<Points> u(nc), out(nc), dl(nc);
   for (std::size_t i = 0; i < nc; ++i) {
     u[i] = Eigen::Map<const Points>(xa + i * 3 * cells.npts_p, cells.npts_p, 3);
     // fluid: (1 + lambda)/2 u; rigid: (1/2 + P) psi
-    out[i] = cells.body[i].rigid ? Points(0.5 * u[i] + self->rigid_projection(cells, i, u[i]))
+    out[i] = cells.body[i].rigid ? Points(0.5 * u[i] + rigid_projection(cells, i, u[i]))
                                  : Points(0.5 * (1.0 + cells.body[i].lambda) * u[i]);
+    dl[i] = Points::Zero(cells.npts_p, 3);
   }
-  PetscCall(VecRestoreArrayRead(xv, &xa));
-  std::vector<Points> dl(nc);
-  for (std::size_t i = 0; i < nc; ++i) dl[i] = Points::Zero(cells.npts_p, 3);
-  self->apply_double_layer(cells, u, dl);
-  PetscCall(VecGetArray(yv, &ya));
+  apply_double_layer(cells, u, dl);
   // fluid rows: A u - sum c DL; rigid rows: (1/2 + P) psi + sum c DL (their right-hand side is -b)
   for (std::size_t i = 0; i < nc; ++i)
     Eigen::Map<Points>(ya + i * 3 * cells.npts_p, cells.npts_p, 3) = cells.body[i].rigid ? Points(out[i] + dl[i]) : Points(out[i] - dl[i]);
-  PetscCall(VecRestoreArray(yv, &ya));
-  PetscFunctionReturn(0);
 }
 
 std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, const std::vector<sh::ShVector>& f,
@@ -395,55 +384,23 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
 
   // second-kind system with GMRES on a MatShell
   log::Scope scope(log::event("GMRES"));
-  const PetscInt nloc = PetscInt(nc) * 3 * cells.npts_p;
-  Mat A;
-  Vec b, sol;
-  KSP ksp;
-  auto check = [](PetscErrorCode ierr) {
-    if (ierr) throw Error("PETSc failed in the velocity solve (error code " + std::to_string(ierr) + ")");
-  };
-  check(MatCreateShell(comm_, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, this, &A));
-  check(MatShellSetOperation(A, MATOP_MULT, (void (*)(void))mult));
-  check(MatCreateVecs(A, &sol, &b));
-  PetscScalar* ba = nullptr;
-  check(VecGetArray(b, &ba));
-  for (std::size_t i = 0; i < nc; ++i)  // rigid rows carry -b (see mult)
-    Eigen::Map<Points>(ba + i * 3 * cells.npts_p, cells.npts_p, 3) = bodies[i].rigid ? Points(-rhs[i]) : rhs[i];
-  check(VecRestoreArray(b, &ba));
-  check(VecCopy(b, sol));  // initial guess: the lambda = 1 velocity
-  check(KSPCreate(comm_, &ksp));
-  check(KSPSetOptionsPrefix(ksp, "bics_"));
-  check(KSPSetType(ksp, KSPGMRES));
-  check(KSPSetOperators(ksp, A, A));
-  PC pc;
-  check(KSPGetPC(ksp, &pc));
-  check(PCSetType(pc, PCNONE));
-  check(KSPSetTolerances(ksp, d_.gmres_rtol, PETSC_DEFAULT, PETSC_DEFAULT, d_.gmres_max_it));
-  check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));
-  check(KSPSetFromOptions(ksp));
-  active_ = &cells;
-  check(KSPSolve(ksp, b, sol));
-  active_ = nullptr;
-  KSPConvergedReason reason;
-  PetscInt its = 0;
-  check(KSPGetConvergedReason(ksp, &reason));
-  check(KSPGetIterationNumber(ksp, &its));
-  iterations_ = int(its);
+  const std::size_t per = std::size_t(3) * cells.npts_p;
+  std::vector<double> b(nc * per), sol;
+  for (std::size_t i = 0; i < nc; ++i)  // rigid rows carry -b (see apply)
+    Eigen::Map<Points>(b.data() + i * per, cells.npts_p, 3) = bodies[i].rigid ? Points(-rhs[i]) : rhs[i];
+  sol = b;  // initial guess: the lambda = 1 velocity
+  const KrylovResult r = gmres_solve(comm_, "bics_", PetscInt(nc * per),
+                                     [&](const double* in, double* out) { apply(cells, in, out); }, b, sol,
+                                     d_.gmres_rtol, d_.gmres_max_it);
+  iterations_ = r.iterations;
+  if (!r.converged)
+    throw Error("GMRES did not converge in the velocity solve (" + r.reason + " after " + std::to_string(r.iterations) +
+                " iterations); raise -bics_ksp_max_it or check the viscosity ratios");
   std::vector<Points> u(nc);
-  const PetscScalar* sa = nullptr;
-  check(VecGetArrayRead(sol, &sa));
   for (std::size_t i = 0; i < nc; ++i) {
-    u[i] = Eigen::Map<const Points>(sa + i * 3 * cells.npts_p, cells.npts_p, 3);
+    u[i] = Eigen::Map<const Points>(sol.data() + i * per, cells.npts_p, 3);
     if (bodies[i].rigid) u[i] = -rigid_projection(cells, i, u[i]);  // the particle's rigid motion
   }
-  check(VecRestoreArrayRead(sol, &sa));
-  KSPDestroy(&ksp);
-  VecDestroy(&b);
-  VecDestroy(&sol);
-  MatDestroy(&A);
-  if (reason < 0)
-    throw Error("GMRES did not converge in the velocity solve (" + std::string(KSPConvergedReasons[reason]) + " after " +
-                std::to_string(its) + " iterations); raise -bics_ksp_max_it or check the viscosity ratios");
   return u;
 }
 

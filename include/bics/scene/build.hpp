@@ -13,6 +13,7 @@ namespace bics::scene {
 struct RunModel {
   std::unique_ptr<kernels::Kernel> kernel;
   std::unique_ptr<solver::VelocitySolver> solver;
+  std::unique_ptr<solver::VelocitySolver> linear;  // semi-implicit: the same solver without imposed flow
   std::unique_ptr<solver::CellModel> model;
   std::vector<sh::ShVector> initial;  // this rank's cells, initial shapes
   int first = 0;                      // global index of this rank's first cell (contiguous blocks)

@@ -5,15 +5,17 @@
 // whenever applied) and an optional spectral filter of the shapes (for long tank-treading runs).
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bics/solver/model.hpp"
+#include "bics/solver/semi_implicit.hpp"
 
 namespace bics::solver {
 
 struct SimulationOptions {
-  enum class Stepper { Heun2, Classic4, Adaptive23 } stepper = Stepper::Classic4;
+  enum class Stepper { Heun2, Classic4, Adaptive23, SemiImplicit } stepper = Stepper::Classic4;
   double dt = 1e-3;                     // fixed step, or the first step of the adaptive scheme
   AdaptiveOptions adaptive;             // used by Adaptive23
   double volume_correction_above = 0;   // > 0: correct a cell whose |dV/V0| exceeds this
@@ -29,7 +31,8 @@ struct Drift {
 
 class Simulation {
  public:
-  Simulation(CellModel& model, std::vector<sh::ShVector> x0, SimulationOptions o);
+  /// linear: for the semi-implicit stepper, a velocity solver like the model's with zero imposed flow.
+  Simulation(CellModel& model, std::vector<sh::ShVector> x0, SimulationOptions o, VelocitySolver* linear = nullptr);
 
   /// One step (fixed) or one accepted step (adaptive; rejected attempts are retried). The adaptive
   /// stepper shortens its step so as not to pass `until` (to land on output times).
@@ -53,6 +56,7 @@ class Simulation {
   void check_conservation();
 
   CellModel& model_;
+  std::unique_ptr<SemiImplicitEuler> semi_;
   std::vector<sh::ShVector> x_;
   SimulationOptions o_;
   AdaptiveRk23 adaptive_;

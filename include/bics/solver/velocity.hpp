@@ -81,12 +81,14 @@ class VelocitySolver {
   /// Targets evaluated near-singularly in the last solve (single-layer pass).
   int last_near_targets() const { return near_targets_; }
   const Discretization& discretization() const { return d_; }
+  MPI_Comm comm() const { return comm_; }
 
  private:
   struct Cells;
   // y += the double-layer part of the operator for densities u (grid values, local cells)
   void apply_double_layer(const Cells& cells, const std::vector<Points>& u, std::vector<Points>& out) const;
-  static PetscErrorCode mult(Mat A, Vec x, Vec y);
+  // the operator of the second-kind system on this rank's unknowns
+  void apply(const Cells& cells, const double* in, double* out) const;
   // the near field of global cell gj, made on first use
   const quadrature::NearField& near_field(const Cells& cells, int gj) const;
   // the L2 projection of a density on cell i onto rigid motions, at its grid points
@@ -99,7 +101,6 @@ class VelocitySolver {
   sh::ShTransform tp_, tq_, tnear_;
   quadrature::SingularQuadrature singular_;
   int iterations_ = 0, near_targets_ = 0;
-  const Cells* active_ = nullptr;  // the cells of the solve in progress (for the MatShell)
 };
 
 }  // namespace bics::solver

@@ -1,0 +1,71 @@
+#include "bics/solver/krylov.hpp"
+
+#include "bics/util/error.hpp"
+
+namespace bics::solver {
+
+namespace {
+using Apply = std::function<void(const double*, double*)>;
+
+PetscErrorCode shell_mult(Mat A, Vec in, Vec out) {
+  PetscFunctionBeginUser;
+  Apply* apply = nullptr;
+  PetscCall(MatShellGetContext(A, &apply));
+  const PetscScalar* a = nullptr;
+  PetscScalar* b = nullptr;
+  PetscCall(VecGetArrayRead(in, &a));
+  PetscCall(VecGetArray(out, &b));
+  (*apply)(a, b);
+  PetscCall(VecRestoreArray(out, &b));
+  PetscCall(VecRestoreArrayRead(in, &a));
+  PetscFunctionReturn(0);
+}
+
+void check(PetscErrorCode e) {
+  if (e) throw Error("PETSc failed in a GMRES solve (error code " + std::to_string(e) + ")");
+}
+}  // namespace
+
+KrylovResult gmres_solve(MPI_Comm comm, const char* prefix, PetscInt nloc, const Apply& apply, const std::vector<double>& b,
+                         std::vector<double>& x, double rtol, int max_it) {
+  Apply op = apply;
+  Mat A;
+  Vec bv, xv;
+  KSP ksp;
+  check(MatCreateShell(comm, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, &op, &A));
+  check(MatShellSetOperation(A, MATOP_MULT, (void (*)(void))shell_mult));
+  check(MatCreateVecs(A, &xv, &bv));
+  PetscScalar* p = nullptr;
+  check(VecGetArray(bv, &p));
+  std::copy(b.begin(), b.end(), p);
+  check(VecRestoreArray(bv, &p));
+  check(VecGetArray(xv, &p));
+  std::copy(x.begin(), x.end(), p);
+  check(VecRestoreArray(xv, &p));
+  check(KSPCreate(comm, &ksp));
+  check(KSPSetOptionsPrefix(ksp, prefix));
+  check(KSPSetType(ksp, KSPGMRES));
+  check(KSPSetOperators(ksp, A, A));
+  PC pc;
+  check(KSPGetPC(ksp, &pc));
+  check(PCSetType(pc, PCNONE));
+  check(KSPSetTolerances(ksp, rtol, PETSC_DEFAULT, PETSC_DEFAULT, max_it));
+  check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));
+  check(KSPSetFromOptions(ksp));
+  check(KSPSolve(ksp, bv, xv));
+  KSPConvergedReason reason;
+  PetscInt its = 0;
+  check(KSPGetConvergedReason(ksp, &reason));
+  check(KSPGetIterationNumber(ksp, &its));
+  const PetscScalar* r = nullptr;
+  check(VecGetArrayRead(xv, &r));
+  std::copy(r, r + x.size(), x.begin());
+  check(VecRestoreArrayRead(xv, &r));
+  KSPDestroy(&ksp);
+  VecDestroy(&bv);
+  VecDestroy(&xv);
+  MatDestroy(&A);
+  return {int(its), reason > 0, KSPConvergedReasons[reason]};
+}
+
+}  // namespace bics::solver
