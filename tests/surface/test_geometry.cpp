@@ -46,7 +46,7 @@ TEST_CASE("Ellipsoid (1, 0.8, 0.6): area and volume converge spectrally to the e
     }
     INFO((radial ? "radial" : "parametric") << ": area error " << eA.front() << " -> " << eA.back()
                                             << ", volume error " << eV.front() << " -> " << eV.back());
-    // p = 24: the issue's bound for the standard (parametric) ellipsoid; the radial one also
+    // p = 24: the required bound for the standard (parametric) ellipsoid; the radial one also
     // carries the representation error of a non-band-limited map (measured 2.9e-11)
     CHECK(eA.back() < (radial ? 1e-10 : 1e-11));
     CHECK(eV.back() < (radial ? 1e-10 : 1e-11));
