@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "bics/diagnostics/shape.hpp"
@@ -118,6 +119,7 @@ int run(const Args& args) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   PetscLogDefaultBegin();
+  std::unique_ptr<log::StageScope> setup_stage = std::make_unique<log::StageScope>(log::stage("Setup"));
   scene::RunModel rm = scene::build(s, comm);
   solver::Simulation sim(*rm.model, rm.initial, scene::simulation_options(s), rm.linear.get());
   const int p = s.numerics.p;
@@ -204,6 +206,8 @@ int run(const Args& args) {
 
   if (rank == 0) std::printf("%s", scene::describe(s).c_str());
   if (!resume) write_row(local_rows(), {}, 0.0);
+  setup_stage.reset();
+  const PetscLogStage stepping = log::stage("TimeStepping"), output = log::stage("Output");
   const double t_end = s.numerics.t_end, every = s.output.every, ck_every = s.output.checkpoint_every;
   double next_out = (std::floor(sim.time() / every + 1e-9) + 1) * every;
   double next_ck = (std::floor(sim.time() / ck_every + 1e-9) + 1) * ck_every;
@@ -215,8 +219,12 @@ int run(const Args& args) {
     const double until = std::min({next_out, next_ck, t_end});
     const bool lands = sim.time() + sim.next_dt() >= until - 1e-9 * sim.next_dt();
     const std::vector<CellRow> before = lands ? local_rows() : std::vector<CellRow>{};
-    sim.step(until);
+    {
+      log::StageScope in_stepping(stepping);
+      sim.step(until);
+    }
     ++steps_here;
+    log::StageScope in_output(output);
     if (sim.time() >= next_out - 1e-9 * sim.last_dt() || sim.time() >= t_end - 1e-12) {
       write_row(local_rows(), before.empty() ? local_rows() : before, sim.last_dt());
       next_out += every;

@@ -30,8 +30,9 @@ target_link_libraries(bics_tests PRIVATE bics_core Catch2::Catch2 bics_warnings)
 
 set(BICS_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
-# Every test case at np = 1, one ctest entry each.
-catch_discover_tests(bics_tests PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}")
+# Every test case at np = 1, one ctest entry each; a name that matches no test case fails
+# (--warn NoTests) instead of passing without running anything.
+catch_discover_tests(bics_tests EXTRA_ARGS --warn NoTests PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}")
 
 # Tests tagged [parallel] again at np = 2: they must give the same numbers.
 add_test(NAME "parallel:np2" COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe

@@ -122,7 +122,7 @@ TEST_CASE("Laplace's law for a drop: load 2 sigma H n", "[membrane]") {
   CHECK(mem.energy(x) == Approx(sigma * 4 * pi * a * a).epsilon(1e-14));
 }
 
-TEST_CASE("Laws combine by addition; a law that is not configured is not evaluated", "[membrane]") {
+TEST_CASE("Laws combine by addition, and a law that is not configured is not evaluated", "[membrane]") {
   const int p = 12;
   const sh::ShVector X = shapes::capsule_reference(p, 0.98), x = test::smoothly_deformed(X, 0.05);
   Membrane both(X, 2 * p), sk(X, 2 * p), hb(X, 2 * p), none(X, 2 * p);

@@ -30,7 +30,7 @@ struct DropSetup {
 };
 }  // namespace
 
-TEST_CASE("Simulation logs volume and area drift every step; correction only when asked, and logged", "[solver]") {
+TEST_CASE("Simulation logs volume and area drift every step, corrects only when asked, and logs it", "[solver]") {
   const int p = 8;
   DropSetup setup(p, 0.05);
   solver::SimulationOptions o;
@@ -54,7 +54,7 @@ TEST_CASE("Simulation logs volume and area drift every step; correction only whe
   CHECK(std::abs(simc.drift()[0].volume_error) < std::abs(sim.drift()[0].volume_error));
 }
 
-TEST_CASE("Simulation: a filter acts on every step; the adaptive stepper agrees with fixed steps", "[solver]") {
+TEST_CASE("Simulation: a filter acts on every step, and the adaptive stepper agrees with fixed steps", "[solver]") {
   const int p = 8;
   DropSetup setup(p, 0.05);
   solver::SimulationOptions o;

@@ -35,7 +35,7 @@ double drift_across(const kernels::Kernel& kernel, double* volume_error) {
 }
 }  // namespace
 
-TEST_CASE("Drop next to a wall migrates away from it; in free space it does not", "[solver][walls]") {
+TEST_CASE("Drop next to a wall migrates away from it, in free space it does not", "[solver][walls]") {
   double vw = 0, vf = 0;
   const double wall = drift_across(kernels::BlakeKernel(0.0, 1), &vw);
   const double free = drift_across(kernels::FreeSpaceKernel(), &vf);

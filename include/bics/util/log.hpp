@@ -23,10 +23,23 @@ class Scope {
   PetscLogEvent e_;
 };
 
-/// How many times the event ran on this rank in the main stage (0 when logging is off).
+/// The PETSc log stage of this name, registered on first use; -log_view reports each stage apart.
+PetscLogStage stage(const char* name);
+
+/// Runs one scope in the stage.
+class StageScope {
+ public:
+  explicit StageScope(PetscLogStage s) { PetscLogStagePush(s); }
+  ~StageScope() { PetscLogStagePop(); }
+  StageScope(const StageScope&) = delete;
+  StageScope& operator=(const StageScope&) = delete;
+};
+
+/// How many times the event ran on this rank, over the main stage and the bics stages (0 when
+/// logging is off).
 int count(const char* name);
 
-/// Wall time (s) spent in each bics event on this rank, by name (empty when logging is off).
+/// Wall time (s) spent in each bics event on this rank over all stages, by name (empty when logging is off).
 std::vector<std::pair<std::string, double>> times();
 
 }  // namespace bics::log
