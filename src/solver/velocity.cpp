@@ -74,7 +74,7 @@ void for_each_source_block(const std::vector<int>& owner, Body&& body) {
 
 // Per-solve data of this rank's cells.
 struct VelocitySolver::Cells {
-  std::vector<surface::Surface> on_p, on_q;   // each cell on the order-p and upsampled grids
+  std::vector<surface::Surface> on_p;   // each cell on the order-p grid
   std::vector<quadrature::SurfaceSources> src;
   std::vector<Body> body;
   std::vector<double> c;         // double-layer coefficient: 1 - lambda (fluid), 1 (rigid)
@@ -84,7 +84,6 @@ struct VelocitySolver::Cells {
   std::vector<Eigen::Matrix3d> Minv;
   // global far-field source list (all ranks' cells, upsampled), with owner cell ids
   Points y_all, n_all;
-  Eigen::VectorXd w_all;
   std::vector<int> owner_all;  // global cell index of each source
   int first_global = 0;        // global index of this rank's first cell
   std::vector<double> c_all;  // double-layer coefficient of every global cell
@@ -221,8 +220,7 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     for (std::size_t i = 0; i < nc; ++i) {
       require(x[i][0].p == d_.p && f[i][0].p == d_.p, "velocity solver: shapes and loads must be of order p");
       cells.on_p.emplace_back(tp_, x[i]);
-      cells.on_q.emplace_back(tq_, x[i]);
-      cells.src.push_back(quadrature::surface_sources(cells.on_q.back()));
+      cells.src.push_back(quadrature::surface_sources(surface::Surface(tq_, x[i])));  // upsampled grid
       cells.c.push_back(bodies[i].rigid ? 1.0 : 1.0 - bodies[i].lambda);
       const surface::Surface& s = cells.on_p.back();
       const double A = s.area();
@@ -295,7 +293,6 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
   const Points own_all = allgather_rows(own_local, comm_);
   const Points completion_all = allgather_rows(completion_local, comm_);
   cells.owner_all.resize(own_all.rows());
-  cells.w_all = own_all.col(2);
   cells.c_all.assign(ncells, 0.0);
   for (Eigen::Index s = 0; s < own_all.rows(); ++s) {
     cells.owner_all[s] = int(own_all(s, 0));
