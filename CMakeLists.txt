@@ -63,6 +63,11 @@ add_library(bics_core
   src/membrane/seed.cpp
   src/kernels/free_space.cpp
   src/kernels/blake.cpp
+  src/kernels/wall_scalars.cpp
+  src/kernels/liron_mochon.cpp
+  src/kernels/two_wall_exact.cpp
+  src/kernels/two_wall_table.cpp
+  src/kernels/two_wall_kernel.cpp
   src/quadrature/sources.cpp
   src/quadrature/singular.cpp
   src/quadrature/near.cpp

@@ -30,7 +30,8 @@ const char* usage =
     "  check SCENE              validate a scene, print its parameters and active effects\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule\n"
-    "  green --walls none|one --source x,y,z --target x,y,z [--wall X] [--regular]\n"
+    "  green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--gap W] [--regular] [--stress]\n"
+    "        [--exact|--fast [--tol T]]\n"
     "                           print the domain's Green's function (3x3)\n"
     "  version                  print the version\n"
     "  help                     this text\n";

@@ -12,6 +12,7 @@ add_executable(bics_tests
   membrane/test_consistency.cpp
   membrane/test_analytic.cpp
   kernels/test_blake.cpp
+  kernels/test_two_wall.cpp
   quadrature/test_singular.cpp
   quadrature/test_near.cpp
   solver/test_velocity.cpp

@@ -125,6 +125,32 @@ std::array<Eigen::Matrix3d, 3> blake_stress(const Eigen::Vector3d& y, const Eige
   return T;
 }
 
+WallScalars blake_image_scalars(double rho, double xt, double xs, double wall_x, int side, bool derivatives) {
+  if (!derivatives) {
+    double G[3][3], P[3];
+    blake_local<double>({rho, 0.0, side * (xt - wall_x)}, Eigen::Vector3d(0.0, 0.0, side * (xs - wall_x)), true, G, P);
+    WallScalars w;
+    w.g = {G[2][2], side * G[0][2], side * G[2][0], G[1][1], G[0][0] - G[1][1]};
+    w.p = {side * P[2], P[0]};
+    return w;
+  }
+  // local axes: (y, z, side (x - wall)); the target (xt, rho, 0) as a dual number in (rho, -, xt)
+  std::array<Dual, 3> tl = {Dual(rho, Eigen::Vector3d::UnitX()), Dual(0.0), Dual(side * (xt - wall_x), side * Eigen::Vector3d::UnitZ())};
+  const Eigen::Vector3d sl(0.0, 0.0, side * (xs - wall_x));
+  Dual G[3][3], P[3];
+  blake_local<Dual>(tl, sl, true, G, P);
+  const Dual g[5] = {G[2][2], side * G[0][2], side * G[2][0], G[1][1], G[0][0] - G[1][1]};
+  WallScalars w;
+  for (int i = 0; i < 5; ++i) {
+    w.g[i] = g[i].v;
+    w.g_rho[i] = g[i].g[0];
+    w.g_x[i] = g[i].g[2];
+  }
+  w.p[0] = side * P[2].v;
+  w.p[1] = P[0].v;
+  return w;
+}
+
 BlakeKernel::BlakeKernel(double wall_x, int side) : xw_(wall_x), side_(side) {
   require(side == 1 || side == -1, "one-wall kernel: the fluid side must be +1 (x > wall) or -1 (x < wall)");
 }

@@ -1,6 +1,7 @@
 #include "bics/scene/build.hpp"
 
 #include "bics/kernels/blake.hpp"
+#include "bics/kernels/two_wall.hpp"
 #include "bics/util/error.hpp"
 
 namespace bics::scene {
@@ -9,7 +10,14 @@ RunModel build(const Scene& s, MPI_Comm comm) {
   RunModel m;
   if (s.walls == "none") m.kernel = std::make_unique<kernels::FreeSpaceKernel>();
   else if (s.walls == "one") m.kernel = std::make_unique<kernels::BlakeKernel>(s.wall, 1);
-  else throw Error("the two-wall kernel is not implemented in this version");
+  else if (s.numerics.kernel == "exact") m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap);
+  else {
+    kernels::TwoWallTable::Options o;
+    o.tol = s.numerics.kernel_tol;
+    o.cache = s.numerics.kernel_cache;
+    o.comm = comm;
+    m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap, o);
+  }
   const int p = s.numerics.p, q = s.numerics.upsample * p;
   solver::Discretization d;
   d.p = p;

@@ -111,6 +111,13 @@ class Reader {
     }
     return *s;
   }
+  std::string text(const std::string& key, const std::string& def) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return def;
+    auto s = n->value_exact<std::string>();
+    if (!s) fail(key, "expected a string, got " + type_name(*n));
+    return *s;
+  }
   std::vector<double> numbers(const std::string& key, std::size_t count, const std::vector<double>& def) const {
     const toml::node* n = t_.get(key);
     if (!n) return def;
@@ -238,7 +245,9 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   units.choice("system", "dimensionless", {"dimensionless"});
 
   const Reader num(sub_table(root, "numerics", name), name, "[numerics]",
-                   {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular"}, 1);
+                   {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular", "kernel",
+                    "kernel_tol", "kernel_cache"},
+                   1);
   s.numerics.p = num.integer("p", 12, 4, 64);
   s.numerics.upsample = num.integer("upsample", 2, 1, 4);
   if (s.numerics.p * s.numerics.upsample > 128)
@@ -250,6 +259,12 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.numerics.t_end = num.number("t_end", 1.0, 0.0, 1e7, true);
   s.numerics.gmres_rtol = num.number("gmres_rtol", 1e-10, 0.0, 1e-2, true);
   s.numerics.near_singular = num.boolean("near_singular", true);
+  s.numerics.kernel = num.choice("kernel", "fast", {"fast", "exact"});
+  s.numerics.kernel_tol = num.number("kernel_tol", 1e-6, 1e-11, 1e-3, false);
+  s.numerics.kernel_cache = num.text("kernel_cache", "");
+  if (s.walls != "two" && (num.has("kernel") || num.has("kernel_tol") || num.has("kernel_cache")))
+    num.fail(num.has("kernel") ? "kernel" : num.has("kernel_tol") ? "kernel_tol" : "kernel_cache",
+             "applies to the two-wall kernel only ([domain] walls = \"two\")");
 
   const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every"}, 1);
   s.output.every = out.number("every", 0.1, 0.0, 1e7, true);
@@ -323,8 +338,6 @@ Scene parse_scene(const std::string& text, const std::string& name) {
         num.fail("integrator", "the semi-implicit scheme handles deformable cells with viscosity_ratio 1 only; "
                                "use \"rk4\" or \"adaptive\" for cell " + std::to_string(c.line));
   validate_geometry(s);
-  if (s.walls == "two") throw Error(name + ":" + std::to_string(dom.line_of("walls")) +
-                                    ": [domain] walls: the two-wall kernel is not implemented in this version; use \"none\" or \"one\"");
   if (s.lateral == "periodic")
     throw Error(name + ":" + std::to_string(dom.line_of("lateral")) +
                 ": [domain] lateral: periodic boxes are not implemented in this version; use \"unbounded\"");
@@ -352,7 +365,9 @@ std::vector<std::string> active_effects(const Scene& s) {
   std::vector<std::string> e;
   e.push_back(s.walls == "none" ? "unbounded shear flow (free-space kernel)"
               : s.walls == "one" ? "one wall at x = " + fmt(s.wall) + " (Blake kernel)"
-                                 : "two walls, gap " + fmt(s.gap));
+                                 : "two walls, gap W = " + fmt(s.gap) + " (Liron-Mochon kernel, " +
+                                       (s.numerics.kernel == "exact" ? std::string("exact quadrature: slow, for reference")
+                                                                     : "tabulated to " + fmt(s.numerics.kernel_tol)) + ")");
   if (s.lateral == "periodic") e.push_back("lateral periodicity " + fmt(s.box_y) + " x " + fmt(s.box_z));
   bool contrast = false, rigid = false, elastic = false, area = false, bend = false, tension = false;
   for (const auto& c : s.cells) {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "bics/kernels/blake.hpp"
+#include "bics/kernels/two_wall.hpp"
 #include "bics/solver/simulation.hpp"
 #include "bics/surface/shapes.hpp"
 
@@ -87,4 +88,32 @@ TEST_CASE("A drop with viscosity contrast next to a wall: the double layer of th
   CHECK(vs.last_iterations() > 0);
   CHECK(vs.last_iterations() < 30);
   CHECK((u3 - u1).cwiseAbs().maxCoeff() > 1e-3);  // the contrast changes the flow
+}
+
+TEST_CASE("Rigid sphere translating along the mid-plane between two walls: Faxen's drag", "[solver][walls]") {
+  // F/(6 pi mu a U) = 1/(1 - 1.004 s + 0.418 s^3 + 0.21 s^4 - 0.169 s^5), s = a/l, l = W/2 (oracles.md)
+  const int p = 8;  // p = 12 gives the same ratios to six digits
+  solver::Discretization d;
+  d.p = p;
+  d.q_smooth = d.q_singular = 2 * p;
+  const sh::ShVector zero{sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
+  for (double s : {0.2, 0.4}) {
+    const double W = 2.0 / s;  // a = 1
+    kernels::TwoWallTable::Options o;
+    o.tol = 1e-6;
+    kernels::TwoWallKernel kernel(W, o);
+    solver::VelocitySolver vs(kernel, {0.0}, d, PETSC_COMM_SELF);
+    const Eigen::Vector3d F(0.0, 0.0, 1.0);
+    const sh::ShVector x = surface::shapes::sphere(p, 1.0, Eigen::Vector3d::Zero());
+    const kernels::Points u = vs.solve({x}, {zero}, std::vector<solver::Body>{solver::Body::rigid_particle(F)})[0];
+    const double Uz = u.col(2).mean();
+    const double ratio = F.norm() / (6 * std::numbers::pi * Uz);
+    const double faxen = 1.0 / (1.0 - 1.004 * s + 0.418 * std::pow(s, 3) + 0.21 * std::pow(s, 4) - 0.169 * std::pow(s, 5));
+    INFO("a/l = " << s << ": drag ratio " << ratio << " (Faxen " << faxen << "), GMRES " << vs.last_iterations());
+    // a/l = 0.2: 0.05% from Faxen. a/l = 0.4: 1.0% above Faxen's series, which is truncated after
+    // s^5; the kernel reproduces its s and s^3 coefficients 1.004 and 0.418 (tests/kernels), and the
+    // difference scales like s^4 (docs/walls.md). Not yet compared with an exact solution.
+    CHECK(ratio == Approx(faxen).epsilon(s < 0.3 ? 5e-3 : 1.5e-2));
+    CHECK(u.col(0).cwiseAbs().maxCoeff() < 1e-6);  // no migration at the mid-plane
+  }
 }

@@ -10,6 +10,7 @@
 #include <array>
 
 #include "bics/kernels/kernel.hpp"
+#include "bics/kernels/wall_scalars.hpp"
 
 namespace bics::kernels {
 
@@ -27,6 +28,11 @@ Eigen::Vector3d blake_pressure(const Eigen::Vector3d& x, const Eigen::Vector3d& 
 /// Velocity gradients by forward-mode differentiation of the closed form (exact to round-off).
 std::array<Eigen::Matrix3d, 3> blake_stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x, double wall_x, int side,
                                             bool regular);
+
+/// The image part (G - S) of the one-wall kernel as the scalars of wall_scalars.hpp, with exact
+/// derivatives (target height xt, source height xs, lateral distance rho).
+/// derivatives = false leaves g_rho and g_x zero (and is several times cheaper).
+WallScalars blake_image_scalars(double rho, double xt, double xs, double wall_x, int side, bool derivatives = true);
 
 class BlakeKernel : public Kernel {
  public:

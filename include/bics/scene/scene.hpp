@@ -35,6 +35,9 @@ struct Numerics {
   double t_end = 1.0;
   double gmres_rtol = 1e-10;
   bool near_singular = true;
+  std::string kernel = "fast";   // two walls: "fast" (tabulated) or "exact" (quadrature, reference only)
+  double kernel_tol = 1e-6;      // two walls: accuracy of the tabulated kernel
+  std::string kernel_cache;      // two walls: HDF5 file caching the table ("" = build every run)
 };
 
 struct Output {

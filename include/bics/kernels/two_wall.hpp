@@ -1,0 +1,114 @@
+#pragma once
+// Two parallel walls (Liron & Mochon 1976): walls at x = -W/2 and x = +W/2, fluid between.
+// G = S + G_W. The wall correction G_W is a homogeneous Stokes flow whose Fourier transform in the
+// wall plane is found per wavenumber k (physics.md section 5): its wall-normal velocity in the basis
+// {e^(-k x'), x' e^(-k x'), e^(-k(W-x')), (W-x') e^(-k(W-x'))} (x' = x + W/2; for kW < 1 a
+// series basis without the near-dependence of those four), its normal vorticity in
+// {e^(-k x'), e^(-k(W-x'))}, such that S + G_W has zero velocity on both walls; Hankel transforms
+// (J0, J1, J2) give the seven scalars of wall_scalars.hpp.
+//
+// Two evaluators behind one Kernel:
+//  - exact: the Hankel integrals by adaptive Gauss-Legendre quadrature (relative accuracy
+//    about 1e-11 away from the walls), the reference;
+//  - fast: G_W = (Blake images of both walls, closed form) + R, with the remainder R (smooth on
+//    the scale W: its singularities lie at least W outside the gap) tabulated on (|rho|, x_t, x_s),
+//    x_s in one half of the gap by symmetry, and interpolated by local polynomials; from |rho| = W on,
+//    where S and the images cancel down to the 1/rho^2 decay of G, G - (Hele-Shaw dipole) is
+//    tabulated instead, and beyond |rho| = rho_far the Hele-Shaw dipole alone (exact up to
+//    exp(-pi rho/W)). Tables are built once per gap and tolerance
+//    (in parallel over MPI ranks) and may be cached in an HDF5 file.
+#include <memory>
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+#include "bics/kernels/kernel.hpp"
+#include "bics/kernels/wall_scalars.hpp"
+
+namespace bics::kernels {
+
+/// The exact (reference) evaluator of the two-wall correction.
+class TwoWallExact {
+ public:
+  explicit TwoWallExact(double gap, double tol = 1e-12);
+  double gap() const { return W_; }
+  /// G_W scalars (G - S) at a target of height xt from a source of height xs (paper axes, |x| < W/2)
+  /// at lateral distance rho.
+  WallScalars correction(double rho, double xt, double xs) const;
+  /// G_W minus the Blake images of both walls (the smooth remainder R).
+  WallScalars remainder(double rho, double xt, double xs) const;
+
+ private:
+  WallScalars integrate(double rho, double xt, double xs, bool subtract_blake) const;
+  double W_, tol_;
+};
+
+/// Tabulated remainder R (see above) with the Hele-Shaw far field.
+class TwoWallTable {
+ public:
+  struct Options {
+    double tol = 1e-6;          // requested accuracy of G relative to |G|
+    std::string cache;          // HDF5 file to read the table from or write it to ("" = none)
+    MPI_Comm comm = MPI_COMM_SELF;
+  };
+  TwoWallTable(double gap, const Options& opt);
+  TwoWallTable(double gap) : TwoWallTable(gap, Options{}) {}
+  double gap() const { return W_; }
+  double tol() const { return tol_; }
+  double rho_far() const { return rho_far_; }
+  std::size_t nodes() const { return (data_.size() + far_.size()) / 7; }
+  std::size_t bytes() const { return (data_.size() + far_.size()) * sizeof(double); }
+  double build_seconds() const { return build_seconds_; }
+  bool loaded_from_cache() const { return from_cache_; }
+  /// G_W scalars (G - S) as the exact evaluator defines them; value-only when derivatives is false.
+  WallScalars correction(double rho, double xt, double xs, bool derivatives = true) const;
+  /// The remainder alone (for tests).
+  WallScalars remainder(double rho, double xt, double xs, bool derivatives = true) const;
+
+ private:
+  void build(MPI_Comm comm);
+  bool read_cache(const std::string& file);
+  void write_cache(const std::string& file) const;
+  double W_, tol_, rho_far_ = 0.0;
+  int nr_ = 0, nt_ = 0, ns_ = 0;  // nodes in |rho| (with ghost layers at rho < 0), x_t, x_s
+  int sten_ = 0, ghost_ = 0;      // interpolation stencil (degree + 1), ghost layers
+  double hr_ = 0.0, ht_ = 0.0, hs_ = 0.0;
+  WallScalars interpolate(const std::vector<double>& table, int r_lo, int r_hi, double rho, double xt, double xs,
+                          bool derivatives) const;
+  int nr_near_ = 0, r0_far_ = 0;  // rho nodes [0, nr_near_) of the near part, [r0_far_, nr_) of the far part
+  double rho_mid_ = 0.0;      // near part (remainder R) below, far part (G - Hele-Shaw) above
+  std::vector<double> data_;  // R at [is][it][ir][7]
+  std::vector<double> far_;   // G - Hele-Shaw at the same nodes (rho >= rho_mid - stencil)
+  double build_seconds_ = 0.0;
+  bool from_cache_ = false;
+};
+
+/// The two-wall kernel. exact: every evaluation by quadrature (slow, for reference and tests).
+class TwoWallKernel : public Kernel {
+ public:
+  /// Fast evaluator at tolerance tol (table built on construction).
+  TwoWallKernel(double gap, const TwoWallTable::Options& opt);
+  /// Exact evaluator.
+  explicit TwoWallKernel(double gap);
+  std::string name() const override;
+  void stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
+  bool has_regular_part() const override { return true; }
+  void regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
+
+  double gap() const { return W_; }
+  const TwoWallTable* table() const { return table_.get(); }
+  /// G (or G - S) for one pair, u = G F/(8 pi mu).
+  Eigen::Matrix3d tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, bool regular) const;
+  /// T[i](j, k) = T_ijk(y, x): stress at y of the flow due to a unit force e_i at x (or its regular part).
+  std::array<Eigen::Matrix3d, 3> stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x, bool regular) const;
+
+ private:
+  WallScalars scalars(double rho, double xt, double xs, bool derivatives) const;
+  double W_;
+  std::unique_ptr<TwoWallExact> exact_;
+  std::unique_ptr<TwoWallTable> table_;
+};
+
+}  // namespace bics::kernels

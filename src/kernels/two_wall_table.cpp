@@ -1,0 +1,330 @@
+#include <hdf5.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "bics/kernels/blake.hpp"
+#include "bics/kernels/two_wall.hpp"
+#include "bics/sh/grid.hpp"
+#include "bics/util/error.hpp"
+#include "bics/util/log.hpp"
+#include "liron_mochon.hpp"
+
+namespace bics::kernels {
+
+namespace {
+constexpr int kMaxSten = 10;
+constexpr double kFormat = 3.0;
+// parity of the seven scalars in signed rho (g0..g4, p0, p1)
+constexpr double kParity[7] = {1.0, -1.0, -1.0, 1.0, 1.0, 1.0, -1.0};
+
+// Nodes per gap W and interpolation degree for a tolerance (measured against the exact
+// evaluator, bics accuracy green; docs/walls.md).
+struct Resolution {
+  int N, degree;
+};
+Resolution resolution(double tol) {
+  if (tol >= 1e-4) return {16, 7};
+  if (tol >= 1e-6) return {32, 7};
+  if (tol >= 1e-8) return {48, 9};
+  return {64, 9};
+}
+
+// Lagrange weights and their derivatives for the stencil start..start+5 on a uniform grid
+// (unit spacing, point t measured in grid units from node 0).
+void lagrange(double t, int start, int sten, double* w, double* dw) {
+  double x[kMaxSten];
+  for (int i = 0; i < sten; ++i) x[i] = t - (start + i);
+  for (int i = 0; i < sten; ++i) {
+    double num = 1.0, den = 1.0, dnum = 0.0;
+    for (int j = 0; j < sten; ++j) {
+      if (j == i) continue;
+      den *= double(i - j);
+      dnum = dnum * x[j] + num;
+      num *= x[j];
+    }
+    w[i] = num / den;
+    dw[i] = dnum / den;
+  }
+}
+int stencil_start(double t, int n, int sten) {
+  const int s = int(std::floor(t)) - (sten - 1) / 2;
+  return std::clamp(s, 0, n - sten);
+}
+}  // namespace
+
+TwoWallTable::TwoWallTable(double gap, const Options& opt) : W_(gap), tol_(opt.tol) {
+  require(gap > 0.0, "the two-wall kernel needs a positive gap W");
+  require(opt.tol >= 1e-11 && opt.tol <= 1e-3,
+          "numerics.kernel_tol must lie in [1e-11, 1e-3] (the fast two-wall evaluator's accuracy)");
+  const Resolution res = resolution(tol_);
+  const int N = res.N;
+  sten_ = res.degree + 1;
+  // beyond rho_far the Hele-Shaw term alone: the rest decays like exp(-pi rho/W)
+  rho_far_ = W_ * (std::log(1.0 / tol_) + 5.0) / M_PI;
+  ht_ = W_ / N;
+  hs_ = W_ / N;
+  hr_ = W_ / N;
+  // x_t on [0, W + 4h] and x_s on [0, W/2 + 4h] (ghost nodes beyond the far wall and the mid-plane,
+  // where the remainder continues analytically, so that stencils stay centred there);
+  // rho on [-ghost h, rho_far + sten h] with the ghosts filled by parity
+  ghost_ = sten_ / 2;
+  nt_ = N + 1 + ghost_;
+  ns_ = N / 2 + 1 + ghost_;
+  nr_ = int(std::ceil(rho_far_ / hr_)) + ghost_ + sten_;
+  rho_mid_ = W_;
+  const int ir_mid = ghost_ + int(std::floor(rho_mid_ / hr_));
+  nr_near_ = std::min(nr_, ir_mid + sten_ + 2);
+  r0_far_ = std::max(ghost_, ir_mid - sten_ - 1);
+  int rank = 0;
+  MPI_Comm_rank(opt.comm, &rank);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!opt.cache.empty() && read_cache(opt.cache)) {
+    from_cache_ = true;
+  } else {
+    build(opt.comm);
+    if (!opt.cache.empty() && rank == 0) write_cache(opt.cache);
+  }
+  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void TwoWallTable::build(MPI_Comm comm) {
+  log::Scope scope(log::event("KernelTwoWallTable"));
+  const double H = W_;
+  // k rule for the remainder, whose integrands decay like exp(-k d), d >= W - ghost layers:
+  // geometric panels towards k = 0, then panels of at most a few Bessel oscillations at rho_far
+  std::vector<double> t, w, kq, wq;
+  sh::gauss_legendre(16, t, w);
+  auto add_panel = [&](double a, double b) {
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      kq.push_back(a + 0.5 * (b - a) * (t[i] + 1.0));
+      wq.push_back(0.5 * (b - a) * w[i]);
+    }
+  };
+  const double unit = 1.0 / H, wpanel = std::min(unit, 2.5 / rho_far_);
+  const double dmin = 2.0 * H - (nt_ - 1) * ht_;  // nearest remaining image: 2W - |x_t - x_s|
+  require(dmin > 0.1 * H, "two-wall table: the ghost layers reach the images; use fewer ghost nodes");
+  const double kmax = 46.0 / dmin;
+  double a = 0.0;
+  for (int j = 12; j >= 1; --j) add_panel(a, std::ldexp(unit, -j)), a = std::ldexp(unit, -j);
+  for (; a < kmax - 1e-12; a += wpanel) add_panel(a, a + wpanel);
+  const std::size_t per_s = std::size_t(nt_) * nr_ * 7;
+  data_.assign(std::size_t(ns_) * per_s, 0.0);
+  far_.assign(std::size_t(ns_) * per_s, 0.0);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  std::vector<lm::Bessel> J(nr_);
+  for (int is = rank; is < ns_; is += size) {
+    const double xs = std::max(is * hs_, 1e-9 * H);  // a source on the wall: the limit from inside
+    double* slab = data_.data() + is * per_s;
+    for (std::size_t q = 0; q < kq.size(); ++q) {
+      const double k = kq[q];
+      const lm::Modes m = lm::image_modes(k, xs, H);
+      for (int ir = ghost_; ir < nr_; ++ir) J[ir] = lm::bessel(k * (ir - ghost_) * hr_);
+      for (int it = 0; it < nt_; ++it) {
+        const double xt = it * ht_;
+        lm::Values v = lm::evaluate(m, xt, H);
+        lm::subtract(v, lm::wall_images(k, xs, xt, H));
+        double* row = slab + std::size_t(it) * nr_ * 7;
+        const double c = wq[q] * k / (2.0 * M_PI);
+        for (int ir = ghost_; ir < nr_; ++ir) {
+          // the value and pressure integrands of lm::integrands, weighted
+          const lm::Bessel& B = J[ir];
+          double* cell = row + ir * 7;
+          cell[0] += c * v.Wn * B.J0;
+          cell[1] -= c * v.Un * B.J1;
+          cell[2] += c * v.Wk * B.J1;
+          cell[3] += c * (v.Tt * (B.J0 - B.J1x) + v.Uk * B.J1x);
+          cell[4] += c * (v.Tt - v.Uk) * B.J2;
+          cell[5] += c * v.Pn * B.J0;
+          cell[6] += c * v.Pk * B.J1;
+        }
+      }
+    }
+    // the far part E = G - (Hele-Shaw) = Q + (Blake images) + S - HS at the nodes from rho_mid on,
+    // where S and the images nearly cancel the Hele-Shaw decay of G
+    double* fslab = far_.data() + is * per_s;
+    for (int it = 0; it < nt_; ++it)
+      for (int ir = ghost_; ir < nr_; ++ir) {
+        const double rho = (ir - ghost_) * hr_;
+        if (ir < r0_far_) continue;
+        const double xtp = it * ht_ - 0.5 * H, xsp = xs - 0.5 * H;
+        WallScalars e;
+        const double* q = slab + (std::size_t(it) * nr_ + ir) * 7;
+        for (int c = 0; c < 5; ++c) e.g[c] = q[c];
+        e.p = {q[5], q[6]};
+        e += blake_image_scalars(rho, xtp, xsp, -0.5 * H, 1, false);
+        e += blake_image_scalars(rho, xtp, xsp, 0.5 * H, -1, false);
+        e += stokeslet_scalars(rho, xtp, xsp);
+        e -= hele_shaw(rho, it * ht_, xs, H);
+        double* f = fslab + (std::size_t(it) * nr_ + ir) * 7;
+        for (int c = 0; c < 5; ++c) f[c] = e.g[c];
+        f[5] = e.p[0];
+        f[6] = e.p[1];
+      }
+    // ghost layers by parity
+    for (int it = 0; it < nt_; ++it) {
+      double* row = slab + std::size_t(it) * nr_ * 7;
+      for (int g = 0; g < ghost_; ++g)
+        for (int c = 0; c < 7; ++c) row[g * 7 + c] = kParity[c] * row[(2 * ghost_ - g) * 7 + c];
+    }
+  }
+  // every rank holds the whole table
+  if (size > 1) {
+    for (int is = 0; is < ns_; ++is)
+      MPI_Bcast(data_.data() + is * per_s, int(per_s), MPI_DOUBLE, is % size, comm),
+          MPI_Bcast(far_.data() + is * per_s, int(per_s), MPI_DOUBLE, is % size, comm);
+  }
+  // keep the near part below rho_mid and the far part above it, each with a stencil's margin
+  auto compact = [&](std::vector<double>& tab, int lo, int hi) {
+    std::vector<double> c(std::size_t(ns_) * nt_ * (hi - lo) * 7);
+    for (int is = 0; is < ns_; ++is)
+      for (int it = 0; it < nt_; ++it)
+        std::copy(tab.begin() + ((std::size_t(is) * nt_ + it) * nr_ + lo) * 7, tab.begin() + ((std::size_t(is) * nt_ + it) * nr_ + hi) * 7,
+                  c.begin() + ((std::size_t(is) * nt_ + it) * (hi - lo)) * 7);
+    tab = std::move(c);
+  };
+  compact(data_, 0, nr_near_);
+  compact(far_, r0_far_, nr_);
+}
+
+WallScalars TwoWallTable::remainder(double rho, double xt, double xs, bool derivatives) const {
+  return interpolate(data_, 0, nr_near_, rho, xt, xs, derivatives);
+}
+
+WallScalars TwoWallTable::interpolate(const std::vector<double>& table, int r_lo, int r_hi, double rho, double xt_paper,
+                                      double xs_paper, bool derivatives) const {
+  const double H = W_;
+  bool flip = xs_paper > 0.0;
+  const double xt = (flip ? -xt_paper : xt_paper) + 0.5 * H, xs = (flip ? -xs_paper : xs_paper) + 0.5 * H;
+  const int n = sten_;
+  const int nrt = r_hi - r_lo;
+  const double tr = rho / hr_ + ghost_ - r_lo, tt = xt / ht_, ts = xs / hs_;
+  const int r0 = stencil_start(tr, nrt, n), t0 = stencil_start(tt, nt_, n), s0 = stencil_start(ts, ns_, n);
+  double wr[kMaxSten], dwr[kMaxSten], wt[kMaxSten], dwt[kMaxSten], ws[kMaxSten], dws[kMaxSten];
+  lagrange(tr, r0, n, wr, dwr);
+  lagrange(tt, t0, n, wt, dwt);
+  lagrange(ts, s0, n, ws, dws);
+  double v[7] = {0}, vr[7] = {0}, vt[7] = {0};
+  for (int a = 0; a < n; ++a) {
+    double va[7] = {0}, var[7] = {0}, vat[7] = {0};
+    for (int b = 0; b < n; ++b) {
+      const double* base = table.data() + ((std::size_t(s0 + a) * nt_ + (t0 + b)) * nrt + r0) * 7;
+      double vb[7] = {0}, vbr[7] = {0};
+      for (int c = 0; c < n; ++c)
+        for (int m = 0; m < 7; ++m) {
+          vb[m] += wr[c] * base[c * 7 + m];
+          if (derivatives) vbr[m] += dwr[c] * base[c * 7 + m];
+        }
+      for (int m = 0; m < 7; ++m) {
+        va[m] += wt[b] * vb[m];
+        if (derivatives) var[m] += wt[b] * vbr[m], vat[m] += dwt[b] * vb[m];
+      }
+    }
+    for (int m = 0; m < 7; ++m) {
+      v[m] += ws[a] * va[m];
+      if (derivatives) vr[m] += ws[a] * var[m], vt[m] += ws[a] * vat[m];
+    }
+  }
+  WallScalars s;
+  for (int i = 0; i < 5; ++i) {
+    s.g[i] = v[i];
+    s.g_rho[i] = vr[i] / hr_;
+    s.g_x[i] = vt[i] / ht_;
+  }
+  s.p[0] = v[5];
+  s.p[1] = v[6];
+  return flip ? reflected(s) : s;
+}
+
+WallScalars TwoWallTable::correction(double rho, double xt, double xs, bool derivatives) const {
+  const double H = W_;
+  if (!derivatives && std::abs(xt) > std::abs(xs)) {
+    // G(x, y) = G(y, x)^T: evaluate with the point nearer a wall as the source, where the
+    // tabulated remainder and its interpolation error vanish with the distance to that wall, so
+    // that G keeps its relative accuracy where it is small. Under the swap rho -> -rho, and
+    // G_a0 <-> G_0a.
+    WallScalars t = correction(rho, xs, xt, false);
+    std::swap(t.g[1], t.g[2]);
+    t.g[1] = -t.g[1];
+    t.g[2] = -t.g[2];
+    return t;
+  }
+  if (rho >= rho_far_) {
+    WallScalars s = hele_shaw(rho, xt + 0.5 * H, xs + 0.5 * H, H);
+    s -= stokeslet_scalars(rho, xt, xs);
+    return s;
+  }
+  if (rho >= rho_mid_) {
+    WallScalars s = interpolate(far_, r0_far_, nr_, rho, xt, xs, derivatives);
+    s += hele_shaw(rho, xt + 0.5 * H, xs + 0.5 * H, H);
+    s -= stokeslet_scalars(rho, xt, xs);
+    return s;
+  }
+  WallScalars s = remainder(rho, xt, xs, derivatives);
+  s += blake_image_scalars(rho, xt, xs, -0.5 * H, 1, derivatives);
+  s += blake_image_scalars(rho, xt, xs, 0.5 * H, -1, derivatives);
+  return s;
+}
+
+bool TwoWallTable::read_cache(const std::string& file) {
+  if (!std::filesystem::exists(file)) return false;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return false;
+  bool ok = false;
+  const hid_t hd = H5Dopen2(f, "header", H5P_DEFAULT), dd = H5Dopen2(f, "remainder", H5P_DEFAULT);
+  if (hd >= 0 && dd >= 0) {
+    double h[9] = {0};
+    const hid_t sp = H5Dget_space(hd);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(sp, &n, nullptr);
+    H5Sclose(sp);
+    if (n == 9 && H5Dread(hd, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, h) >= 0 && h[0] == kFormat &&
+        h[1] == W_ && h[2] == tol_ && h[3] == nr_ && h[4] == nt_ && h[5] == ns_ && h[6] == hr_ && h[7] == rho_far_ && h[8] == sten_) {
+      const std::size_t nn = std::size_t(nt_) * ns_ * 7 * nr_near_, nf = std::size_t(nt_) * ns_ * 7 * (nr_ - r0_far_);
+      std::vector<double> d(nn + nf);
+      const hid_t ds = H5Dget_space(dd);
+      hsize_t m = 0;
+      H5Sget_simple_extent_dims(ds, &m, nullptr);
+      H5Sclose(ds);
+      if (m == d.size() && H5Dread(dd, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.data()) >= 0) {
+        data_.assign(d.begin(), d.begin() + nn);
+        far_.assign(d.begin() + nn, d.end());
+        ok = true;
+      }
+    }
+  }
+  if (hd >= 0) H5Dclose(hd);
+  if (dd >= 0) H5Dclose(dd);
+  H5Fclose(f);
+  return ok;
+}
+
+void TwoWallTable::write_cache(const std::string& file) const {
+  const std::filesystem::path p(file);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  const std::string tmp = file + ".tmp";
+  const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) throw Error("cannot create the two-wall table cache " + tmp + "; check that its folder is writable");
+  auto put = [&](const char* name, const double* v, hsize_t n) {
+    const hid_t sp = H5Screate_simple(1, &n, nullptr);
+    const hid_t ds = H5Dcreate2(f, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const bool ok = ds >= 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0;
+    if (ds >= 0) H5Dclose(ds);
+    H5Sclose(sp);
+    if (!ok) throw Error("cannot write the two-wall table cache " + tmp);
+  };
+  const double h[9] = {kFormat, W_, tol_, double(nr_), double(nt_), double(ns_), hr_, rho_far_, double(sten_)};
+  put("header", h, 9);
+  std::vector<double> both(data_);
+  both.insert(both.end(), far_.begin(), far_.end());
+  put("remainder", both.data(), both.size());
+  H5Fclose(f);
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace bics::kernels

@@ -1,0 +1,219 @@
+// The two-wall (Liron-Mochon) Green's function against exact properties and published values
+// (oracles.md "Two walls", "One wall", "Exact identities").
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "bics/kernels/blake.hpp"
+#include "bics/kernels/two_wall.hpp"
+
+using namespace bics;
+using kernels::TwoWallKernel;
+
+namespace {
+Eigen::Matrix3d S(const Eigen::Vector3d& r) {
+  const double d = r.norm();
+  return Eigen::Matrix3d::Identity() / d + r * r.transpose() / (d * d * d);
+}
+double max_abs(const std::array<Eigen::Matrix3d, 3>& T) {
+  double m = 0;
+  for (const auto& t : T) m = std::max(m, t.cwiseAbs().maxCoeff());
+  return m;
+}
+}  // namespace
+
+TEST_CASE("Two walls: G vanishes on both walls and is symmetric", "[kernels][walls]") {
+  const double W = 3.0;
+  const TwoWallKernel G(W);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> U(-0.49, 0.49), L(-2.0, 2.0);
+  for (int k = 0; k < 12; ++k) {
+    const Eigen::Vector3d y(W * U(gen), L(gen), L(gen)), x(W * U(gen), L(gen), L(gen));
+    for (double wall : {-0.5 * W, 0.5 * W}) {
+      const Eigen::Vector3d on(wall, L(gen), L(gen));
+      CHECK(G.tensor(on, y, false).cwiseAbs().maxCoeff() < 1e-12);
+    }
+    CHECK((G.tensor(x, y, false) - G.tensor(y, x, false).transpose()).cwiseAbs().maxCoeff() < 1e-12);
+  }
+}
+
+TEST_CASE("Two walls: divergence-free, Stokes equations, and the stress kernel's derivatives", "[kernels][walls]") {
+  // Central differences (h = 1e-3, fourth order) of the exact evaluator: div G = 0, lap G = grad P,
+  // and the analytic velocity gradients in the stress kernel T = -P I + grad G + grad G^T.
+  const double W = 2.0, e = 1e-3;
+  const TwoWallKernel G(W);
+  const Eigen::Vector3d y(0.35, 0.1, -0.2);
+  for (const Eigen::Vector3d& x : {Eigen::Vector3d(-0.4, 0.5, 0.3), Eigen::Vector3d(0.6, -0.2, 0.9), Eigen::Vector3d(0.1, 0.1, -0.1)}) {
+    auto d = [&](int a) {
+      Eigen::Vector3d h = Eigen::Vector3d::Zero();
+      h[a] = e;
+      return Eigen::Matrix3d((8.0 * (G.tensor(x + h, y, false) - G.tensor(x - h, y, false)) -
+                              (G.tensor(x + 2 * h, y, false) - G.tensor(x - 2 * h, y, false))) /
+                             (12.0 * e));
+    };
+    const std::array<Eigen::Matrix3d, 3> dG = {d(0), d(1), d(2)};  // dG[m](i, j) = dG_ij/dx_m
+    Eigen::Vector3d div = Eigen::Vector3d::Zero();
+    for (int a = 0; a < 3; ++a) div += dG[a].row(a).transpose();
+    const double scale = G.tensor(x, y, false).cwiseAbs().maxCoeff() / (x - y).norm();
+    CHECK(div.norm() < 1e-7 * scale);
+    // stress kernel at the field point x of a force at y: T[i](j, k) = -delta_jk P_i + dG_ji/dx_k + dG_ki/dx_j
+    const auto T = G.stress(x, y, false);
+    // the symmetric part of the gradient must match; the trace gives -3 P_i
+    for (int i = 0; i < 3; ++i) {
+      Eigen::Matrix3d sym;
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) sym(j, k) = dG[k](j, i) + dG[j](k, i);
+      const Eigen::Matrix3d dev = T[i] - Eigen::Matrix3d::Identity() * (T[i].trace() / 3.0);
+      const Eigen::Matrix3d devfd = sym - Eigen::Matrix3d::Identity() * (sym.trace() / 3.0);
+      CHECK((dev - devfd).cwiseAbs().maxCoeff() < 1e-7 * max_abs(T));
+    }
+    // lap G = grad P, with P_i = -trace(T_i)/3 (divergence-free flow), by second differences
+    Eigen::Matrix3d lap = Eigen::Matrix3d::Zero();
+    const double e2 = 2e-3;
+    for (int a = 0; a < 3; ++a) {
+      Eigen::Vector3d h = Eigen::Vector3d::Zero();
+      h[a] = e2;
+      lap += (-(G.tensor(x + 2 * h, y, false) + G.tensor(x - 2 * h, y, false)) +
+              16.0 * (G.tensor(x + h, y, false) + G.tensor(x - h, y, false)) - 30.0 * G.tensor(x, y, false)) /
+             (12.0 * e2 * e2);
+    }
+    for (int m = 0; m < 3; ++m) {
+      Eigen::Vector3d h = Eigen::Vector3d::Zero();
+      h[m] = e;
+      for (int i = 0; i < 3; ++i) {
+        auto P = [&](const Eigen::Vector3d& p) { return -G.stress(p, y, false)[i].trace() / 3.0; };
+        const double dP = (8.0 * (P(x + h) - P(x - h)) - (P(x + 2 * h) - P(x - 2 * h))) / (12.0 * e);
+        CHECK(std::abs(lap(m, i) - dP) < 2e-5 * max_abs(T) / (x - y).norm());
+      }
+    }
+  }
+}
+
+TEST_CASE("Two walls: Hele-Shaw far field and the exp(-4.21239 rho/W) decay of the normal component", "[kernels][walls]") {
+  const double W = 2.0;
+  const TwoWallKernel G(W);
+  // far field for forces along the walls (oracles.md): 12 x'(W-x') x0'(W-x0')/W^3 (2 rr/rho^2 - I)/rho^2
+  const Eigen::Vector3d y(-0.3, 0.0, 0.0), x(0.45, 10.0 * W * std::cos(0.7), 10.0 * W * std::sin(0.7));
+  const Eigen::Vector2d rho(x[1] - y[1], x[2] - y[2]);
+  const double r = rho.norm(), c = 12.0 * (x[0] + 1) * (W - x[0] - 1) * (y[0] + 1) * (W - y[0] - 1) / std::pow(W, 3);
+  const Eigen::Matrix3d g = G.tensor(x, y, false);
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const double hs = c * (2.0 * rho[a] * rho[b] / (r * r) - (a == b ? 1.0 : 0.0)) / (r * r);
+      CHECK(g(1 + a, 1 + b) == Approx(hs).epsilon(1e-8).margin(1e-12));
+    }
+  CHECK(std::abs(g(0, 0)) < 1e-14);
+  // normal-normal component at the mid-plane: sqrt(rho) G_nn ~ Re[A exp(-(4.21239 - 2.25073 i) rho/W)];
+  // a two-term recurrence through four samples gives the complex rate
+  const double d = 0.25 * W;
+  double f[4];
+  for (int n = 0; n < 4; ++n) {
+    const double rn = 2.5 * W + n * d;
+    f[n] = std::sqrt(rn) * G.tensor(Eigen::Vector3d(0.0, rn, 0.0), Eigen::Vector3d::Zero(), false)(0, 0);
+  }
+  // f[n+2] = c1 f[n+1] + c0 f[n] for n = 0, 1
+  const double det = f[1] * f[1] - f[0] * f[2];
+  const double c1 = (f[2] * f[1] - f[3] * f[0]) / det, c0 = (f[1] * f[3] - f[2] * f[2]) / det;
+  const std::complex<double> z = 0.5 * (c1 + std::sqrt(std::complex<double>(c1 * c1 + 4 * c0)));
+  const double alpha = -std::log(std::abs(z)) / d * W, beta = std::abs(std::arg(z)) / d * W;
+  INFO("decay rate " << alpha << " (4.21239), wavenumber " << beta << " (2.25073)");
+  CHECK(alpha == Approx(4.21239).epsilon(1e-2));
+  CHECK(beta == Approx(2.25073).epsilon(2e-2));
+}
+
+TEST_CASE("Two walls: Blake's kernel when the other wall is far, free space when both are", "[kernels][walls]") {
+  // source and target 1 and 1.5 above the lower wall of a gap of 400: the upper wall's effect is O(1/W)
+  for (double W : {100.0, 400.0}) {
+    const TwoWallKernel G(W);
+    const Eigen::Vector3d y(-0.5 * W + 1.0, 0.0, 0.0), x(-0.5 * W + 1.5, 0.3, 0.6);
+    const Eigen::Matrix3d b = kernels::blake_tensor(x, y, -0.5 * W, 1, false);
+    const double err = (G.tensor(x, y, false) - b).cwiseAbs().maxCoeff();
+    INFO("W = " << W << ": |G - Blake| = " << err);
+    CHECK(err < 3.0 / W);
+    CHECK(err > 0.0);
+  }
+  const double W = 1e4;
+  const TwoWallKernel G(W);
+  const Eigen::Vector3d y(0.2, 0.0, 0.0), x(-0.3, 0.4, 0.5);
+  CHECK((G.tensor(x, y, false) - S(x - y)).cwiseAbs().maxCoeff() < 1e-3);
+}
+
+TEST_CASE("Two walls: Faxen's first-order coefficients from the mid-plane regular part", "[kernels][walls]") {
+  // c = -(3/4) l G'_aa at the mid-plane, l = W/2: 1.004 along the walls, 1.452 normal to them
+  // (physics.md section 5); Blake's one-wall analogue gives 9/16 and 9/8.
+  const double W = 2.0, l = 1.0;
+  const TwoWallKernel G(W);
+  const Eigen::Matrix3d R = G.tensor(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), true);
+  INFO("parallel " << -0.75 * l * R(2, 2) << ", normal " << -0.75 * l * R(0, 0));
+  CHECK(-0.75 * l * R(1, 1) == Approx(1.004).epsilon(5e-4));
+  CHECK(-0.75 * l * R(2, 2) == Approx(1.004).epsilon(5e-4));
+  CHECK(-0.75 * l * R(0, 0) == Approx(1.452).epsilon(1e-3));
+  CHECK(std::abs(R(0, 1)) + std::abs(R(1, 2)) + std::abs(R(0, 2)) < 1e-13);
+}
+
+TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-wall pairs", "[kernels][walls]") {
+  const double W = 3.0, tol = 1e-6;
+  const TwoWallKernel exact(W);
+  kernels::TwoWallTable::Options o;
+  o.tol = tol;
+  const TwoWallKernel fast(W, o);
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> U(-0.49, 0.49), u01(0.0, 1.0), L(-1.0, 1.0);
+  double eg = 0, et = 0;
+  for (int i = 0; i < 120; ++i) {
+    const double lat = i % 3 == 0 ? 8.0 : 2.0;  // some pairs beyond the table's near part and far cut
+    Eigen::Vector3d x(W * U(gen), lat * L(gen), lat * L(gen)), y(W * U(gen), lat * L(gen), lat * L(gen));
+    auto near_wall = [&]() { return (0.5 * W - W * (0.01 + 0.04 * u01(gen))) * (L(gen) > 0 ? 1 : -1); };
+    if (i % 4 == 1) x[0] = near_wall();  // within 0.01 ... 0.05 W of a wall
+    if (i % 4 == 2) y[0] = near_wall();
+    const Eigen::Matrix3d ge = exact.tensor(x, y, false), gf = fast.tensor(x, y, false);
+    eg = std::max(eg, (ge - gf).cwiseAbs().maxCoeff() / ge.cwiseAbs().maxCoeff());
+    const auto te = exact.stress(y, x, false), tf = fast.stress(y, x, false);
+    double d = 0;
+    for (int a = 0; a < 3; ++a) d = std::max(d, (te[a] - tf[a]).cwiseAbs().maxCoeff());
+    et = std::max(et, d / max_abs(te));
+  }
+  INFO("max relative error: G " << eg << ", stress " << et << " (tolerance " << tol << ")");
+  CHECK(eg <= tol);
+  CHECK(et <= tol);
+}
+
+TEST_CASE("Two walls: the table is cached in HDF5 and read back identically", "[kernels][walls]") {
+  const std::string file = (std::filesystem::temp_directory_path() / "bics-test-two-wall-table.h5").string();
+  std::filesystem::remove(file);
+  kernels::TwoWallTable::Options o;
+  o.tol = 1e-4;
+  o.cache = file;
+  const kernels::TwoWallTable a(2.5, o);
+  CHECK(!a.loaded_from_cache());
+  CHECK(std::filesystem::exists(file));
+  const kernels::TwoWallTable b(2.5, o);
+  CHECK(b.loaded_from_cache());
+  for (double rho : {0.0, 0.7, 3.1, 20.0}) {
+    const auto sa = a.correction(rho, 0.3, -0.9), sb = b.correction(rho, 0.3, -0.9);
+    for (int i = 0; i < 5; ++i) CHECK(sa.g[i] == sb.g[i]);
+  }
+  // another gap or tolerance does not reuse it
+  const kernels::TwoWallTable c(3.0, o);
+  CHECK(!c.loaded_from_cache());
+  std::filesystem::remove(file);
+}
+
+TEST_CASE("Two walls: Faxen's third-order coefficient 0.418 from the Laplacian of the regular part", "[kernels][walls]") {
+  // 1/(drag ratio) = 1 + (3a/4) G'_zz + (a^3/8)(lap_x + lap_y) G'_zz + ... at the mid-plane; with
+  // l = 1 the s^3 coefficient of Faxen's formula is (1/4) lap_x G'_zz (the two Laplacians are equal)
+  const TwoWallKernel G(2.0);
+  const double h = 0.02;
+  auto g = [&](const Eigen::Vector3d& x) { return G.tensor(x, Eigen::Vector3d::Zero(), true)(2, 2); };
+  double lap = 0;
+  for (int a = 0; a < 3; ++a) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[a] = h;
+    lap += (-(g(2 * d) + g(-2 * d)) + 16 * (g(d) + g(-d)) - 30 * g(Eigen::Vector3d::Zero())) / (12 * h * h);
+  }
+  INFO("(1/4) lap G'_zz = " << 0.25 * lap);
+  CHECK(0.25 * lap == Approx(0.418).epsilon(1e-3));
+}
