@@ -7,14 +7,15 @@
 namespace bics::app {
 
 int accuracy(const Args& args) {
-  require(!args.empty(), "bics accuracy needs a study name: bics accuracy surface|membrane|quadrature|capsule [--csv]");
+  require(!args.empty(), "bics accuracy needs a study name: bics accuracy surface|membrane|quadrature|capsule|green [--csv]");
   const std::string& study = args[0];
   const Args rest(args.begin() + 1, args.end());
   if (study == "surface") return accuracy_surface(rest);
   if (study == "membrane") return accuracy_membrane(rest);
   if (study == "quadrature") return accuracy_quadrature(rest);
   if (study == "capsule") return accuracy_capsule(rest);
-  throw Error("unknown accuracy study '" + study + "'; available: surface, membrane, quadrature, capsule");
+  if (study == "green") return accuracy_green(rest);
+  throw Error("unknown accuracy study '" + study + "'; available: surface, membrane, quadrature, capsule, green");
 }
 
 }  // namespace bics::app

@@ -29,7 +29,7 @@ const char* usage =
     "                           run a scene: diagnostics.csv, summary.json, checkpoints\n"
     "  check SCENE              validate a scene, print its parameters and active effects\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
-    "                           quadrature, capsule\n"
+    "                           quadrature, capsule, green\n"
     "  green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--gap W] [--regular] [--stress]\n"
     "        [--exact|--fast [--tol T]]\n"
     "                           print the domain's Green's function (3x3)\n"

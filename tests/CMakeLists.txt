@@ -73,3 +73,13 @@ set_tests_properties("cases:run-resume" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}
                      PASS_REGULAR_EXPRESSION "run_resume: all checks passed")
 add_test(NAME "cli:unknown-study" COMMAND bics accuracy nosuchstudy)
 set_tests_properties("cli:unknown-study" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)
+# bics green --walls two: the mid-plane regular part along the walls, -(3/4) l G' = 1.00412 for W = 2
+add_test(NAME "cli:green-two-walls-regular" COMMAND bics green --walls two --gap 2 --source 0,0,0 --target 0,0,0 --regular --tol 1e-8)
+set_tests_properties("cli:green-two-walls-regular" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "-1.33882811[0-9]*e\\+00 *\n")
+add_test(NAME "cli:green-two-walls-outside" COMMAND bics green --walls two --gap 2 --source 0,0,0 --target 1.2,0,0)
+set_tests_properties("cli:green-two-walls-outside" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "must lie between the walls")
+add_test(NAME "cli:accuracy-green" COMMAND bics accuracy green --csv --pairs 10 --tolmin 1e-6)
+set_tests_properties("cli:accuracy-green" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "two-wall-fast,ns-per-tensor,1e-06,")
