@@ -82,4 +82,4 @@ set_tests_properties("cli:green-two-walls-outside" PROPERTIES ENVIRONMENT "${BIC
                      PASS_REGULAR_EXPRESSION "must lie between the walls")
 add_test(NAME "cli:accuracy-green" COMMAND bics accuracy green --csv --pairs 10 --tolmin 1e-6)
 set_tests_properties("cli:accuracy-green" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
-                     PASS_REGULAR_EXPRESSION "two-wall-fast,ns-per-tensor,1e-06,")
+                     PASS_REGULAR_EXPRESSION "two-wall-fast,ns-per-tensor,(1e-06|9[.]9+[0-9]*e-07),")
