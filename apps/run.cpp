@@ -3,6 +3,7 @@
 // Runs a scene and writes into DIR (default out/<scene name>):
 //   diagnostics.csv   time series, one row per output time (columns: docs/user-guide.md)
 //   summary.json      resolved parameters, final per-cell diagnostics, timing by stage, version
+//   run.h5, run.xmf   cell surfaces (quadrilateral meshes) every output.surfaces_every, for ParaView
 //   checkpoint-*.h5   the last two checkpoints; --resume continues from the newest
 // A finished run (summary.json present) is never overwritten without --overwrite; an unfinished
 // one is continued with --resume. --max-steps N stops after N steps with a checkpoint (for batch
@@ -19,6 +20,7 @@
 
 #include "bics/diagnostics/shape.hpp"
 #include "bics/io/checkpoint.hpp"
+#include "bics/io/surface_output.hpp"
 #include "bics/scene/build.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
@@ -136,6 +138,8 @@ int run(const Args& args) {
     if (overwrite) {
       fs::remove(dir / "summary.json");
       fs::remove(dir / "diagnostics.csv");
+      fs::remove(dir / "run.h5");
+      fs::remove(dir / "run.xmf");
       for (const auto& c : ckpts) fs::remove(c);
     }
   }
@@ -204,19 +208,32 @@ int run(const Args& args) {
     while (list.size() > 2) fs::remove(list.front()), list.erase(list.begin());
   };
 
+  std::unique_ptr<io::SurfaceWriter> surfaces;
+  if (s.output.surfaces && rank == 0)
+    surfaces = std::make_unique<io::SurfaceWriter>(dir.string(), p, resume ? sim.time() : -1.0, "R (equivalent-sphere radius)",
+                                                   "1/shear_rate");
+  auto write_surfaces = [&]() {
+    if (!s.output.surfaces) return;
+    const std::vector<sh::ShVector> all = gather_shapes(sim.shapes(), p, comm);
+    if (rank == 0) surfaces->write(sim.time(), sim.steps(), all);
+  };
+
   if (rank == 0) std::printf("%s", scene::describe(s).c_str());
   if (!resume) write_row(local_rows(), {}, 0.0);
+  if (!resume) write_surfaces();
   setup_stage.reset();
   const PetscLogStage stepping = log::stage("TimeStepping"), output = log::stage("Output");
   const double t_end = s.numerics.t_end, every = s.output.every, ck_every = s.output.checkpoint_every;
   double next_out = (std::floor(sim.time() / every + 1e-9) + 1) * every;
   double next_ck = (std::floor(sim.time() / ck_every + 1e-9) + 1) * ck_every;
+  const double sf_every = s.output.surfaces ? s.output.surfaces_every : 2.0 * t_end + 1.0;
+  double next_sf = (std::floor(sim.time() / sf_every + 1e-9) + 1) * sf_every;
   const auto t0 = std::chrono::steady_clock::now();
   const double t_start = sim.time();
   long steps_here = 0;
   bool stopped = false;
   while (sim.time() < t_end - 1e-12 * std::max(1.0, t_end)) {
-    const double until = std::min({next_out, next_ck, t_end});
+    const double until = std::min({next_out, next_ck, next_sf, t_end});
     const bool lands = sim.time() + sim.next_dt() >= until - 1e-9 * sim.next_dt();
     const std::vector<CellRow> before = lands ? local_rows() : std::vector<CellRow>{};
     {
@@ -234,6 +251,10 @@ int run(const Args& args) {
         std::fprintf(stderr, "t = %.4g / %.4g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n", sim.time(), t_end,
                      sim.steps(), sim.last_dt(), rm.model->last_iterations(), el, left);
       }
+    }
+    if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (sim.time() >= t_end - 1e-12 && s.output.surfaces)) {
+      if (sim.time() >= next_sf - 1e-9 * sim.last_dt()) next_sf += sf_every;
+      write_surfaces();
     }
     if (sim.time() >= next_ck - 1e-9 * sim.last_dt()) {
       write_checkpoint();

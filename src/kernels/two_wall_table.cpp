@@ -270,6 +270,24 @@ WallScalars TwoWallTable::correction(double rho, double xt, double xs, bool deri
   return s;
 }
 
+WallScalars TwoWallTable::smooth(double rho, double xt, double xs, bool derivatives) const {
+  const double H = W_;
+  if (!derivatives && std::abs(xt) > std::abs(xs)) {  // as in correction()
+    WallScalars t = smooth(rho, xs, xt, false);
+    std::swap(t.g[1], t.g[2]);
+    t.g[1] = -t.g[1];
+    t.g[2] = -t.g[2];
+    return t;
+  }
+  if (rho < rho_mid_) return remainder(rho, xt, xs, derivatives);
+  WallScalars s = hele_shaw(rho, xt + 0.5 * H, xs + 0.5 * H, H);
+  if (rho < rho_far_) s += interpolate(far_, r0_far_, nr_, rho, xt, xs, derivatives);
+  s -= stokeslet_scalars(rho, xt, xs);
+  s -= blake_image_scalars(rho, xt, xs, -0.5 * H, 1, derivatives);
+  s -= blake_image_scalars(rho, xt, xs, 0.5 * H, -1, derivatives);
+  return s;
+}
+
 bool TwoWallTable::read_cache(const std::string& file) {
   if (!std::filesystem::exists(file)) return false;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);

@@ -220,12 +220,28 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.file = name;
   const Reader top(root, name, "scene", {"domain", "flow", "cell", "numerics", "output", "units"}, 1);  // unknown tables
 
+  // units first: in the physical system lengths are in um, times in s, the shear rate in 1/s,
+  // moduli and tensions in uN/m, bending moduli in J; everything is converted to R, 1/shear_rate, mu
+  const Reader units(sub_table(root, "units", name), name, "[units]", {"system", "radius", "viscosity"}, 1);
+  s.units.system = units.choice("system", "dimensionless", {"dimensionless", "physical"});
+  const bool physical = s.units.system == "physical";
+  if (physical) {
+    if (!units.has("radius")) units.fail("radius", "physical units need the cell radius R in um, e.g. radius = 3.91");
+    if (!units.has("viscosity")) units.fail("viscosity", "physical units need the fluid viscosity in mPa s, e.g. viscosity = 1.2");
+    s.units.radius_um = units.number("radius", 1.0, 0.0, 1e6, true);
+    s.units.viscosity_mPas = units.number("viscosity", 1.0, 0.0, 1e9, true);
+  } else {
+    for (const char* k : {"radius", "viscosity"})
+      if (units.has(k)) units.fail(k, "applies to system = \"physical\" only");
+  }
+  const double L = physical ? s.units.radius_um : 1.0;  // lengths are given in this unit
+
   const Reader dom(sub_table(root, "domain", name), name, "[domain]", {"walls", "wall", "gap", "lateral", "box"}, 1);
   s.walls = dom.choice("walls", "none", {"none", "one", "two"});
-  s.wall = dom.number("wall", 0.0, -1e6, 1e6);
+  s.wall = dom.number("wall", 0.0, -1e6, 1e6) / L;
   if (s.walls == "two") {
     if (!dom.has("gap")) dom.fail("gap", "two walls need the gap W (in units of R), e.g. gap = 3.0");
-    s.gap = dom.number("gap", 0.0, 0.0, 1e6, true);
+    s.gap = dom.number("gap", 0.0, 0.0, 1e6, true) / L;
   } else if (dom.has("gap")) {
     dom.fail("gap", "a gap applies only to walls = \"two\"");
   }
@@ -233,16 +249,19 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   if (s.lateral == "periodic") {
     if (!dom.has("box")) dom.fail("box", "a periodic domain needs its box, e.g. box = [18.0, 36.0] (L_y, L_z)");
     const auto b = dom.numbers("box", 2, {0, 0});
-    s.box_y = b[0];
-    s.box_z = b[1];
+    s.box_y = b[0] / L;
+    s.box_z = b[1] / L;
     if (!(s.box_y > 0 && s.box_z > 0)) dom.fail("box", "box lengths must be positive");
   }
 
   const Reader flow(sub_table(root, "flow", name), name, "[flow]", {"shear_rate"}, 1);
   s.shear_rate = flow.number("shear_rate", 1.0, 0.0, 1e6, true);
-
-  const Reader units(sub_table(root, "units", name), name, "[units]", {"system"}, 1);
-  units.choice("system", "dimensionless", {"dimensionless"});
+  if (physical) {
+    if (!flow.has("shear_rate")) flow.fail("shear_rate", "physical units need the shear rate in 1/s, e.g. shear_rate = 100");
+    s.units.shear_rate_per_s = s.shear_rate;
+    s.shear_rate = 1.0;  // the time unit is 1/shear_rate
+  }
+  const double T = physical ? s.units.shear_rate_per_s : 1.0;  // times given in s: t gamma_dot
 
   const Reader num(sub_table(root, "numerics", name), name, "[numerics]",
                    {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular", "kernel",
@@ -254,9 +273,9 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     num.fail("upsample", "p x upsample = " + std::to_string(s.numerics.p * s.numerics.upsample) +
                              " exceeds 128; lower p or upsample");
   s.numerics.integrator = num.choice("integrator", "rk4", {"heun", "rk4", "adaptive", "semi-implicit"});
-  s.numerics.dt = num.number("dt", 0.005, 0.0, 10.0, true);
+  s.numerics.dt = num.number("dt", 0.005 / T, 0.0, 10.0 / T, true) * T;
   s.numerics.tolerance = num.number("tolerance", 1e-4, 0.0, 0.1, true);
-  s.numerics.t_end = num.number("t_end", 1.0, 0.0, 1e7, true);
+  s.numerics.t_end = num.number("t_end", 1.0 / T, 0.0, 1e7 / T, true) * T;
   s.numerics.gmres_rtol = num.number("gmres_rtol", 1e-10, 0.0, 1e-2, true);
   s.numerics.near_singular = num.boolean("near_singular", true);
   s.numerics.kernel = num.choice("kernel", "fast", {"fast", "exact"});
@@ -266,9 +285,11 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     num.fail(num.has("kernel") ? "kernel" : num.has("kernel_tol") ? "kernel_tol" : "kernel_cache",
              "applies to the two-wall kernel only ([domain] walls = \"two\")");
 
-  const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every"}, 1);
-  s.output.every = out.number("every", 0.1, 0.0, 1e7, true);
-  s.output.checkpoint_every = out.number("checkpoint_every", 1.0, 0.0, 1e7, true);
+  const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every", "surfaces", "surfaces_every"}, 1);
+  s.output.every = out.number("every", 0.1 / T, 0.0, 1e7 / T, true) * T;
+  s.output.checkpoint_every = out.number("checkpoint_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
+  s.output.surfaces = out.boolean("surfaces", true);
+  s.output.surfaces_every = out.number("surfaces_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
 
   // cells
   const toml::node* cn = root.get("cell");
@@ -281,7 +302,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     const int line = int(ct->source().begin.line);
     const Reader c(*ct, name, "[[cell]]",
                    {"model", "reduced_volume", "law", "Ca", "C", "Ca_seed", "kappa_alpha_over_kappa_s", "bending",
-                    "spontaneous_curvature", "viscosity_ratio", "center", "axis"},
+                    "spontaneous_curvature", "viscosity_ratio", "center", "axis", "shear_modulus", "bending_modulus",
+                    "surface_tension"},
                    line);
     CellConfig cc;
     cc.line = line;
@@ -291,7 +313,36 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     if (cc.model == "rbc") cc.reduced_volume = c.number("reduced_volume", nu_def, 0.3, 0.74);
     else cc.reduced_volume = c.number("reduced_volume", nu_def, 0.0, 1.0, true);
     const bool elastic = cc.model == "capsule" || cc.model == "rbc";
-    if (elastic) {
+    // mu gamma_dot R in N/m for the physical system
+    const double stress_scale = physical ? s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s * s.units.radius_um * 1e-6 : 0.0;
+    if (physical) {
+      for (const char* k : {"Ca", "Ca_seed", "bending"})
+        if (c.has(k))
+          c.fail(k, std::string("in physical units give the moduli instead: shear_modulus (uN/m), bending_modulus (J)") +
+                        (cc.model == "drop" ? ", surface_tension (uN/m)" : ""));
+    } else {
+      for (const char* k : {"shear_modulus", "bending_modulus", "surface_tension"})
+        if (c.has(k)) c.fail(k, "is a physical quantity; set [units] system = \"physical\" or give the dimensionless group");
+    }
+    if (elastic && c.has("surface_tension")) c.fail("surface_tension", "applies to drops; a capsule or RBC has a shear_modulus");
+    if (physical && elastic) {
+      if (!c.has("shear_modulus")) c.fail("shear_modulus", "an elastic cell needs its shear modulus G_s in uN/m, e.g. 5.3");
+      const double Gs = c.number("shear_modulus", 1.0, 0.0, 1e9, true) * 1e-6;
+      cc.law = c.choice("law", "skalak", {"skalak", "neo-hookean"});
+      cc.Ca = stress_scale / Gs;
+      cc.C = c.number("C", cc.law == "skalak" ? 1.0 : 0.0, -0.5, 1e6, true);
+      if (cc.law == "neo-hookean" && c.has("C")) c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
+      if (c.has("kappa_alpha_over_kappa_s")) c.fail("kappa_alpha_over_kappa_s", "use it with Ca_seed; with a shear modulus, set C");
+      const double R = s.units.radius_um * 1e-6;
+      cc.bending = c.number("bending_modulus", 0.0, 0.0, 1e-9) / (Gs * R * R);
+      cc.spontaneous_curvature = c.number("spontaneous_curvature", 0.0, -1e3, 1e3);
+      if (cc.Ca > 1e3) c.fail("shear_modulus", "gives Ca = " + fmt(cc.Ca) + " > 1000; check the units (uN/m)");
+    } else if (physical && cc.model == "drop") {
+      if (!c.has("surface_tension")) c.fail("surface_tension", "a drop needs its surface tension in uN/m");
+      cc.Ca = stress_scale / (c.number("surface_tension", 1.0, 0.0, 1e12, true) * 1e-6);
+      if (cc.Ca > 1e3) c.fail("surface_tension", "gives Ca = " + fmt(cc.Ca) + " > 1000; check the units (uN/m)");
+    }
+    if (!physical && elastic) {
       cc.law = c.choice("law", "skalak", {"skalak", "neo-hookean"});
       if (c.has("Ca_seed")) {
         if (c.has("Ca")) c.fail("Ca_seed", "give either Ca (with G_s) or Ca_seed (the paper's, with kappa_s), not both");
@@ -311,20 +362,24 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       }
       cc.bending = c.number("bending", 0.0, 0.0, 1e6);
       cc.spontaneous_curvature = c.number("spontaneous_curvature", 0.0, -1e3, 1e3);
-    } else {
-      for (const char* k : {"law", "C", "Ca_seed", "kappa_alpha_over_kappa_s", "bending", "spontaneous_curvature"})
+    }
+    if (!elastic) {
+      for (const char* k : {"law", "C", "Ca_seed", "kappa_alpha_over_kappa_s", "bending", "spontaneous_curvature",
+                            "shear_modulus", "bending_modulus"})
         if (c.has(k)) c.fail(k, "does not apply to a " + cc.model + " (only to capsules and RBCs)");
-      if (cc.model == "drop") {
+      if (cc.model == "drop" && !physical) {
         if (!c.has("Ca")) c.fail("Ca", "a drop needs its capillary number Ca = mu gamma_dot R/sigma");
         cc.Ca = c.number("Ca", 0.1, 0.0, 1e3, true);
-      } else if (c.has("Ca")) {
+      } else if (cc.model == "rigid" && c.has("Ca")) {
         c.fail("Ca", "a rigid particle has no capillary number; remove Ca");
+      } else if (cc.model == "rigid" && c.has("surface_tension")) {
+        c.fail("surface_tension", "does not apply to a rigid particle");
       }
     }
     if (cc.model == "rigid" && c.has("viscosity_ratio")) c.fail("viscosity_ratio", "a rigid particle has no viscosity ratio");
     cc.viscosity_ratio = c.number("viscosity_ratio", 1.0, 0.0, 1e6, true);
     const auto ctr = c.numbers("center", 3, {0, 0, 0});
-    cc.center = Eigen::Vector3d(ctr[0], ctr[1], ctr[2]);
+    cc.center = Eigen::Vector3d(ctr[0], ctr[1], ctr[2]) / L;
     const auto ax = c.numbers("axis", 3, {0, 0, 1});
     cc.axis = Eigen::Vector3d(ax[0], ax[1], ax[2]);
     if (cc.axis.norm() == 0) c.fail("axis", "the axis must be a nonzero vector");
@@ -397,12 +452,19 @@ std::string describe(const Scene& s) {
   if (s.walls == "two") o << ", gap W = " << s.gap << " R";
   o << ", lateral " << s.lateral << "\n";
   o << "flow: shear rate " << s.shear_rate << " (u = shear_rate x e_z); units: R = 1, 1/shear rate, mu = 1\n";
+  if (s.units.system == "physical")
+    o << "physical units: R = " << s.units.radius_um << " um, mu = " << s.units.viscosity_mPas << " mPa s, shear rate "
+      << s.units.shear_rate_per_s << " 1/s: time unit " << 1.0 / s.units.shear_rate_per_s << " s, stress unit mu gamma_dot = "
+      << s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s << " Pa, tension unit mu gamma_dot R = "
+      << s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s * s.units.radius_um << " uN/m\n";
   o << "numerics: p = " << s.numerics.p << ", evaluation grids of order " << s.numerics.p * s.numerics.upsample
     << ", integrator " << s.numerics.integrator << ", dt = " << s.numerics.dt;
   if (s.numerics.integrator == "adaptive") o << ", tolerance " << s.numerics.tolerance;
   o << ", t_end = " << s.numerics.t_end << ", GMRES rtol " << s.numerics.gmres_rtol
     << ", near-singular " << (s.numerics.near_singular ? "on" : "off") << "\n";
-  o << "output: every " << s.output.every << ", checkpoints every " << s.output.checkpoint_every << "\n";
+  o << "output: every " << s.output.every << ", checkpoints every " << s.output.checkpoint_every;
+  if (s.output.surfaces) o << ", surfaces (run.h5, run.xmf) every " << s.output.surfaces_every;
+  o << "\n";
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
     const CellConfig& c = s.cells[i];
     o << "cell " << i + 1 << " (line " << c.line << "): " << c.model << ", reduced volume " << c.reduced_volume

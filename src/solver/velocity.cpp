@@ -94,7 +94,49 @@ struct VelocitySolver::Cells {
   std::vector<double> near_zone_all;
   std::vector<bool> f_zero_all;  // bodies without a single layer (rigid)
   mutable std::map<int, std::unique_ptr<quadrature::NearField>> near;
+  // kernels that split their regular part (Kernel::splits_regular_part): the wall images on an
+  // image grid per cell (the near-field order for a cell within its near zone of a wall, else the
+  // upsampled order), the smooth part on the order-p grid
+  bool split = false;
+  std::vector<int> image_order;                          // this rank's cells
+  std::vector<quadrature::SurfaceSources> src_img, src_p;  // this rank's cells
+  Points yi_all, ni_all, yp_all, np_all;                 // gathered
+  std::vector<int> owner_i, owner_p;
 };
+
+namespace {
+const kernels::FreeSpaceKernel free_space;
+
+Points stack_rows(const std::vector<Points>& parts) {
+  Eigen::Index n = 0;
+  for (const auto& p : parts) n += p.rows();
+  Points all(n, 3);
+  Eigen::Index r = 0;
+  for (const auto& p : parts) {
+    all.middleRows(r, p.rows()) = p;
+    r += p.rows();
+  }
+  return all;
+}
+}  // namespace
+
+void VelocitySolver::add_wall_part(const Cells& cells, const Points& xt, const Points& qi_all, const Points& qp_all,
+                                   bool double_layer, Points& acc) const {
+  // images on each cell's image grid, the smooth part on the order-p grid (sums of kernel x weight)
+  auto skip = [&](int gj) { return double_layer ? cells.c_all[gj] == 0.0 : bool(cells.f_zero_all[gj]); };
+  for_each_source_block(cells.owner_i, [&](int gj, auto rows) {
+    if (skip(gj)) return;
+    if (double_layer)
+      kernel_.image_stresslet(xt, cells.yi_all(rows, Eigen::all), cells.ni_all(rows, Eigen::all), qi_all(rows, Eigen::all), acc);
+    else kernel_.image_stokeslet(xt, cells.yi_all(rows, Eigen::all), qi_all(rows, Eigen::all), acc);
+  });
+  for_each_source_block(cells.owner_p, [&](int gj, auto rows) {
+    if (skip(gj)) return;
+    if (double_layer)
+      kernel_.smooth_stresslet(xt, cells.yp_all(rows, Eigen::all), cells.np_all(rows, Eigen::all), qp_all(rows, Eigen::all), acc);
+    else kernel_.smooth_stokeslet(xt, cells.yp_all(rows, Eigen::all), qp_all(rows, Eigen::all), acc);
+  });
+}
 
 VelocitySolver::VelocitySolver(const kernels::Kernel& kernel, ShearFlow flow, Discretization d, MPI_Comm comm)
     : kernel_(kernel), flow_(flow), d_(d), comm_(comm), tp_(d.p), tq_(d.q_smooth),
@@ -119,6 +161,18 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
     m_local = std::move(grown);
   }
   const Points m_all = allgather_rows(m_local, comm_);
+  Points mi_all, mp_all;
+  if (cells.split) {
+    std::vector<Points> mi(nc), mp(nc);
+    for (std::size_t i = 0; i < nc; ++i) {
+      const sh::ShTransform& t = cells.image_order[i] == tq_.grid().order() ? tq_ : tnear_;
+      const Points ui = quadrature::to_points(t.synthesize(sh::resample(uc[i], cells.image_order[i])));
+      mi[i] = quadrature::weighted(ui, cells.src_img[i].w) * cells.c[i];
+      mp[i] = quadrature::weighted(u[i], cells.src_p[i].w) * cells.c[i];
+    }
+    mi_all = allgather_rows(stack_rows(mi), comm_);
+    mp_all = allgather_rows(stack_rows(mp), comm_);
+  }
   const std::vector<sh::ShVector> uc_all = d_.near_singular ? allgather_coeffs(uc, d_.p, comm_) : std::vector<sh::ShVector>{};
   for (std::size_t i = 0; i < nc; ++i) {
     const int gi = cells.first_global + int(i);
@@ -133,19 +187,19 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
       if (cells.c_all[gj] == 0.0) return;
       const Points ys = cells.y_all(rows, Eigen::all), ns = cells.n_all(rows, Eigen::all), ms = m_all(rows, Eigen::all);
       if (gj == gi) {  // the own body: only the kernel's regular remainder (the singular part is above)
-        if (kernel_.has_regular_part()) kernel_.regular_stresslet(xt, ys, ns, ms, acc);
+        if (kernel_.has_regular_part() && !cells.split) kernel_.regular_stresslet(xt, ys, ns, ms, acc);
         return;
       }
       split_near(
           xt, ys, cells.near_zone_all[gj], d_.near_singular,
           [&](const Points& sub) {
             Points r = Points::Zero(sub.rows(), 3);
-            kernel_.stresslet(sub, ys, ns, ms, r);
+            (cells.split ? static_cast<const kernels::Kernel&>(free_space) : kernel_).stresslet(sub, ys, ns, ms, r);
             return Points(r * inv8pi);
           },
           [&](const Points& sub) {
             Points r = cells.c_all[gj] * near_field(cells, gj).double_layer(uc_all[gj], sub);
-            if (kernel_.has_regular_part()) {
+            if (kernel_.has_regular_part() && !cells.split) {
               Points g = Points::Zero(sub.rows(), 3);
               kernel_.regular_stresslet(sub, ys, ns, ms, g);
               r += g * inv8pi;
@@ -154,6 +208,7 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
           },
           direct);
     });
+    if (cells.split) add_wall_part(cells, xt, mi_all, mp_all, true, acc);
     out[i] += acc * inv8pi + direct;
   }
 }
@@ -270,22 +325,49 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
         cs.push_back(c);
       }
     }
-    auto stack = [](const std::vector<Points>& parts) {
-      Eigen::Index n = 0;
-      for (const auto& p : parts) n += p.rows();
-      Points all(n, 3);
-      Eigen::Index r = 0;
-      for (const auto& p : parts) {
-        all.middleRows(r, p.rows()) = p;
-        r += p.rows();
-      }
-      return all;
-    };
-    y_local = stack(ys);
-    n_local = stack(ns);
-    q_local = stack(qs);
-    own_local = stack(os);
-    completion_local = stack(cs);
+    y_local = stack_rows(ys);
+    n_local = stack_rows(ns);
+    q_local = stack_rows(qs);
+    own_local = stack_rows(os);
+    completion_local = stack_rows(cs);
+  }
+  // wall images and smooth part (kernels that split their regular part)
+  cells.split = kernel_.splits_regular_part();
+  Points qi_all, qp_all;
+  if (cells.split) {
+    std::vector<Points> yi, ni, qi, oi, yp, np, qp, op;
+    for (std::size_t i = 0; i < nc; ++i) {
+      const quadrature::SurfaceSources& sq = cells.src[i];
+      double dmin = INFINITY;
+      for (Eigen::Index k = 0; k < sq.x.rows(); ++k) dmin = std::min(dmin, kernel_.wall_distance(sq.x.row(k).transpose()));
+      // the images of a point at distance d from a wall lie 2d beyond it: the fine grid when that is
+      // within the near zone (four spacings of the upsampled grid), as for the free-space part
+      const double zone = 4.0 * std::sqrt(sq.w.sum() / double(sq.x.rows()));
+      const sh::ShTransform& t = 2.0 * dmin < zone ? tnear_ : tq_;
+      cells.image_order.push_back(t.grid().order());
+      cells.src_img.push_back(quadrature::surface_sources(surface::Surface(t, x[i])));
+      cells.src_p.push_back(quadrature::surface_sources(cells.on_p[i]));
+      Points fi = quadrature::to_points(t.synthesize(sh::resample(f[i], t.grid().order())));
+      Points fp = quadrature::to_points(tp_.synthesize(f[i]));
+      if (bodies[i].rigid) fi.setZero(), fp.setZero();
+      yi.push_back(cells.src_img[i].x);
+      ni.push_back(cells.src_img[i].n);
+      qi.push_back(quadrature::weighted(fi, cells.src_img[i].w));
+      yp.push_back(cells.src_p[i].x);
+      np.push_back(cells.src_p[i].n);
+      qp.push_back(quadrature::weighted(fp, cells.src_p[i].w));
+      oi.push_back(Points::Constant(yi.back().rows(), 3, double(first + int(i))));
+      op.push_back(Points::Constant(yp.back().rows(), 3, double(first + int(i))));
+    }
+    cells.yi_all = allgather_rows(stack_rows(yi), comm_);
+    cells.ni_all = allgather_rows(stack_rows(ni), comm_);
+    cells.yp_all = allgather_rows(stack_rows(yp), comm_);
+    cells.np_all = allgather_rows(stack_rows(np), comm_);
+    qi_all = allgather_rows(stack_rows(qi), comm_);
+    qp_all = allgather_rows(stack_rows(qp), comm_);
+    const Points oi_all = allgather_rows(stack_rows(oi), comm_), op_all = allgather_rows(stack_rows(op), comm_);
+    for (Eigen::Index k = 0; k < oi_all.rows(); ++k) cells.owner_i.push_back(int(oi_all(k, 0)));
+    for (Eigen::Index k = 0; k < op_all.rows(); ++k) cells.owner_p.push_back(int(op_all(k, 0)));
   }
   cells.y_all = allgather_rows(y_local, comm_);
   cells.n_all = allgather_rows(n_local, comm_);
@@ -338,7 +420,7 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     for_each_source_block(cells.owner_all, [&](int gj, auto rows) {
       const Points ys = cells.y_all(rows, Eigen::all), qs = q_all(rows, Eigen::all);
       if (gj == gi) {
-        if (kernel_.has_regular_part()) kernel_.regular_stokeslet(xt, ys, qs, acc);
+        if (kernel_.has_regular_part() && !cells.split) kernel_.regular_stokeslet(xt, ys, qs, acc);
         return;
       }
       if (cells.f_zero_all[gj]) return;  // a body without load (rigid) has no single layer
@@ -346,13 +428,13 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
           xt, ys, cells.near_zone_all[gj], d_.near_singular,
           [&](const Points& sub) {
             Points r = Points::Zero(sub.rows(), 3);
-            kernel_.stokeslet(sub, ys, qs, r);
+            (cells.split ? static_cast<const kernels::Kernel&>(free_space) : kernel_).stokeslet(sub, ys, qs, r);
             return Points(r * inv8pi);
           },
           [&](const Points& sub) {
             near_targets_ += int(sub.rows());
             Points r = near_field(cells, gj).single_layer(cells.f_all[gj], sub);
-            if (kernel_.has_regular_part()) {
+            if (kernel_.has_regular_part() && !cells.split) {
               Points g = Points::Zero(sub.rows(), 3);
               kernel_.regular_stokeslet(sub, ys, qs, g);
               r += g * inv8pi;
@@ -361,6 +443,7 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
           },
           direct);
     });
+    if (cells.split) add_wall_part(cells, xt, qi_all, qp_all, false, acc);
     for (Eigen::Index r = 0; r < completion_all.rows(); r += 3) {
       const Points xc = completion_all.row(r), F = completion_all.row(r + 1);
       kernel_.stokeslet(xt, xc, F, acc);

@@ -25,6 +25,7 @@ t_end = 0.3
 [output]
 every = 0.05
 checkpoint_every = 0.1
+surfaces_every = 0.1
 TOML
 fail() { echo "FAILED: $*"; exit 1; }
 
@@ -34,6 +35,9 @@ for f in summary.json diagnostics.csv; do [ -s "full/$f" ] || fail "full/$f miss
 [ "$(wc -l < full/diagnostics.csv)" -eq 8 ] || fail "diagnostics.csv has a header and 7 rows (t = 0 ... 0.3)"
 head -1 full/diagnostics.csv | grep -q ",dX,dY,dZ$" || fail "a two-cell run writes dX, dY, dZ"
 grep -q '"cells"' full/summary.json || fail "summary.json lists the cells"
+for f in run.h5 run.xmf; do [ -s "full/$f" ] || fail "full/$f missing"; done
+[ "$(grep -c '<Time Value=' full/run.xmf)" -eq 4 ] || fail "run.xmf lists the frames t = 0, 0.1, 0.2, 0.3"
+[ "$(grep -c 'run.h5:/frames/' full/run.xmf)" -eq 8 ] || fail "run.xmf points at both cells of every frame, relative to run.h5"
 
 if "$bics" run pair.toml -o full > again.log 2>&1; then fail "a finished run was overwritten"; fi
 grep -q "finished run" again.log || fail "the refusal names the finished run"
@@ -43,6 +47,7 @@ grep -q "finished run" again.log || fail "the refusal names the finished run"
 if "$bics" run pair.toml -o part > part2.log 2>&1; then fail "an unfinished run was restarted silently"; fi
 "$mpiexec" -n 2 --oversubscribe "$bics" run pair.toml -o part --resume > part3.log 2>&1 || { cat part3.log; fail "resume at np = 2"; }
 diff full/diagnostics.csv part/diagnostics.csv > diff.log || { cat diff.log; fail "resumed run differs from the uninterrupted one"; }
+diff full/run.xmf part/run.xmf > diffx.log || { cat diffx.log; fail "the resumed run.xmf differs from the uninterrupted one"; }
 
 printf '[[cell]]\nmodel = "capsule"\nCa = 0.1\nshape = 3\n' > bad.toml
 if "$bics" run bad.toml -o badout > bad.log 2>&1; then fail "a bad scene was accepted"; fi

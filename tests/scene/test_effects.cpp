@@ -36,11 +36,14 @@ TEST_CASE("Effects switched off explicitly give bit-identical results", "[scene]
 TEST_CASE("Terms a scene does not need are never evaluated", "[scene]") {
   const std::string one = numerics + "[[cell]]\nmodel = \"drop\"\nCa = 0.1\n";
   const int gm = log::count("GMRES"), kf = log::count("KernelFreeSpace"), kw = log::count("KernelOneWall");
+  const int k2 = log::count("KernelTwoWall"), k2t = log::count("KernelTwoWallTable");
   const int skalak = log::count("MembraneSkalak"), bend = log::count("MembraneBending");
   advance(one, 2);
   CHECK(log::count("GMRES") == gm);                // lambda = 1: no linear solve
   CHECK(log::count("KernelFreeSpace") == kf);      // one cell: no cell-cell interaction
   CHECK(log::count("KernelOneWall") == kw);        // no walls: no wall kernel
+  CHECK(log::count("KernelTwoWall") == k2);
+  CHECK(log::count("KernelTwoWallTable") == k2t);  // and no table built
   CHECK(log::count("MembraneSkalak") == skalak);   // a drop has no elastic membrane
   CHECK(log::count("MembraneBending") == bend);
   // and they are evaluated when asked for

@@ -83,3 +83,47 @@ TEST_CASE("Scene: resolution and box checks", "[scene]") {
   CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\n" + capsule), Contains("needs its box"));
   CHECK_THROWS_WITH(parse("[domain]\nwalls = \"two\"\n" + capsule), Contains("need the gap"));
 }
+
+TEST_CASE("Scene: physical units are converted to R, 1/shear_rate, mu and printed", "[scene]") {
+  // R = 4 um, mu = 1.2 mPa s, shear rate 50/s: mu gamma_dot R = 0.24 uN/m, time unit 0.02 s
+  const scene::Scene s = parse(R"(
+[units]
+system = "physical"
+radius = 4.0
+viscosity = 1.2
+[domain]
+walls = "two"
+gap = 12.0
+[flow]
+shear_rate = 50.0
+[[cell]]
+model = "capsule"
+law = "neo-hookean"
+shear_modulus = 4.8
+bending_modulus = 2e-19
+center = [0.0, 0.0, 8.0]
+[[cell]]
+model = "drop"
+surface_tension = 2.4
+center = [0.0, 0.0, -8.0]
+[numerics]
+dt = 1e-4
+t_end = 0.2
+)");
+  CHECK(s.gap == Approx(3.0));
+  CHECK(s.shear_rate == 1.0);
+  CHECK(s.cells[0].Ca == Approx(0.24 / 4.8));
+  CHECK(s.cells[0].bending == Approx(2e-19 / (4.8e-6 * 16e-12)));
+  CHECK(s.cells[1].Ca == Approx(0.1));
+  CHECK(s.cells[0].center.z() == Approx(2.0));
+  CHECK(s.numerics.dt == Approx(5e-3));
+  CHECK(s.numerics.t_end == Approx(10.0));
+  CHECK_THAT(scene::describe(s), Contains("R = 4 um") && Contains("time unit 0.02 s"));
+  // the dimensionless groups and physical moduli do not mix
+  const std::string u = "[units]\nsystem = \"physical\"\nradius = 4.0\nviscosity = 1.2\n[flow]\nshear_rate = 50.0\n";
+  CHECK_THROWS_WITH(parse(u + capsule), Contains("[[cell]] Ca: in physical units give the moduli instead"));
+  CHECK_THROWS_WITH(parse(u + "[[cell]]\nmodel = \"capsule\"\n"), Contains("shear_modulus"));
+  CHECK_THROWS_WITH(parse(capsule + "shear_modulus = 5.0\n"), Contains("set [units] system = \"physical\""));
+  CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4.0\n" + capsule), Contains("viscosity"));
+  CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4.0\nviscosity = 1.0\n" + capsule), Contains("shear rate in 1/s"));
+}

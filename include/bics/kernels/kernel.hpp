@@ -11,6 +11,7 @@
 // on-surface (singular) quadrature treats the free-space part; the remainder, if any, is
 // integrated by the smooth rule (regular_* below).
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 
 namespace bics::kernels {
@@ -33,6 +34,17 @@ class Kernel {
   /// The same sums with G - S and T - T_free (smooth at coincident points). Default: nothing.
   virtual void regular_stokeslet(const Points&, const Points&, const Points&, Points&) const {}
   virtual void regular_stresslet(const Points&, const Points&, const Points&, const Points&, Points&) const {}
+
+  /// Whether the regular remainder splits into wall images (closed form and cheap, but singular
+  /// just beyond the walls, so that a cell near a wall needs a fine grid for them) and a part
+  /// smooth on the scale of the domain (costly, integrated on the order-p grid): regular = image + smooth.
+  virtual bool splits_regular_part() const { return false; }
+  virtual void image_stokeslet(const Points&, const Points&, const Points&, Points&) const {}
+  virtual void image_stresslet(const Points&, const Points&, const Points&, const Points&, Points&) const {}
+  virtual void smooth_stokeslet(const Points&, const Points&, const Points&, Points&) const {}
+  virtual void smooth_stresslet(const Points&, const Points&, const Points&, const Points&, Points&) const {}
+  /// Distance from x to the nearest wall (infinity without walls).
+  virtual double wall_distance(const Eigen::Vector3d&) const { return INFINITY; }
 };
 
 /// Unbounded fluid: G = S, T = T_free, no regular remainder.

@@ -17,6 +17,7 @@
 //    tabulated instead, and beyond |rho| = rho_far the Hele-Shaw dipole alone (exact up to
 //    exp(-pi rho/W)). Tables are built once per gap and tolerance
 //    (in parallel over MPI ranks) and may be cached in an HDF5 file.
+#include <cmath>
 #include <memory>
 #include <mpi.h>
 #include <string>
@@ -62,7 +63,9 @@ class TwoWallTable {
   bool loaded_from_cache() const { return from_cache_; }
   /// G_W scalars (G - S) as the exact evaluator defines them; value-only when derivatives is false.
   WallScalars correction(double rho, double xt, double xs, bool derivatives = true) const;
-  /// The remainder alone (for tests).
+  /// G_W minus the Blake images of both walls: the part smooth on the scale W.
+  WallScalars smooth(double rho, double xt, double xs, bool derivatives = true) const;
+  /// The tabulated near part of it (|rho| < W), for tests.
   WallScalars remainder(double rho, double xt, double xs, bool derivatives = true) const;
 
  private:
@@ -97,6 +100,13 @@ class TwoWallKernel : public Kernel {
   void regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
   void regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
 
+  bool splits_regular_part() const override { return true; }
+  void image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void image_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
+  void smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void smooth_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
+  double wall_distance(const Eigen::Vector3d& x) const override { return 0.5 * W_ - std::abs(x[0]); }
+
   double gap() const { return W_; }
   const TwoWallTable* table() const { return table_.get(); }
   /// G (or G - S) for one pair, u = G F/(8 pi mu).
@@ -106,6 +116,7 @@ class TwoWallKernel : public Kernel {
 
  private:
   WallScalars scalars(double rho, double xt, double xs, bool derivatives) const;
+  WallScalars smooth_scalars(double rho, double xt, double xs, bool derivatives) const;
   double W_;
   std::unique_ptr<TwoWallExact> exact_;
   std::unique_ptr<TwoWallTable> table_;

@@ -43,10 +43,18 @@ struct Numerics {
 struct Output {
   double every = 0.1;            // diagnostics cadence (time units)
   double checkpoint_every = 1.0;
+  bool surfaces = true;          // run.h5 + run.xmf
+  double surfaces_every = 1.0;
+};
+
+struct Units {
+  std::string system = "dimensionless";  // or "physical" (um, s, 1/s, mPa s, uN/m, J in the scene)
+  double radius_um = 0, viscosity_mPas = 0, shear_rate_per_s = 0;
 };
 
 struct Scene {
   std::string file;
+  Units units;
   std::string walls = "none";    // "none", "one", "two"
   double wall = 0.0;             // one wall: its position x (fluid at x > wall)
   double gap = 0.0;              // two walls: W (walls at x = -W/2, +W/2)

@@ -1,0 +1,78 @@
+// Cells between two walls through the whole chain (scene, tabulated Liron-Mochon kernel, solver,
+// time stepping): a capsule started off the mid-plane migrates towards it; a rigid sphere does
+// not move across the streamlines; a capsule close to a wall stays stable ([hard]).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "bics/scene/build.hpp"
+#include "bics/surface/surface.hpp"
+
+using namespace bics;
+
+namespace {
+struct Track {
+  std::vector<double> t, x;
+  double volume_error = 0, energy_max = 0;
+  bool finite = true;
+};
+Track run(const std::string& text, double t_end) {
+  const scene::Scene s = scene::parse_scene(text, "two-walls.toml");
+  scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
+  solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s));
+  sh::ShTransform tp(s.numerics.p);
+  Track tr;
+  tr.t.push_back(0.0);
+  tr.x.push_back(surface::Surface(tp, m.initial[0]).centroid().x());
+  while (sim.time() < t_end - 1e-9) {
+    sim.step();
+    const surface::Surface surf(tp, sim.shapes()[0]);
+    tr.t.push_back(sim.time());
+    tr.x.push_back(surf.centroid().x());
+    tr.finite = tr.finite && std::isfinite(surf.volume());
+    tr.volume_error = std::max(tr.volume_error, std::abs(sim.drift()[0].volume_error));
+  }
+  return tr;
+}
+const std::string walls = "[domain]\nwalls = \"two\"\ngap = 3.0\n";
+}  // namespace
+
+TEST_CASE("A capsule between two walls started off the mid-plane migrates towards it", "[solver][walls]") {
+  const Track tr = run(walls +
+                           "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = 0.15\n"
+                           "center = [0.4, 0.0, 0.0]\naxis = [0.0, 0.0, 1.0]\n"
+                           "[numerics]\np = 8\nupsample = 1\ndt = 0.02\n",
+                       2.0);
+  REQUIRE(tr.finite);
+  const double dx = tr.x.back() - tr.x.front(), v = (tr.x.back() - tr.x[tr.x.size() / 2]) / (tr.t.back() - tr.t[tr.t.size() / 2]);
+  INFO("x from " << tr.x.front() << " to " << tr.x.back() << " in " << tr.t.back() << " strain units; lateral velocity " << v
+                 << "; volume error " << tr.volume_error);
+  CHECK(dx < -2e-3);  // towards x = 0
+  CHECK(v < 0);
+  CHECK(tr.x.back() > 0);
+  CHECK(tr.volume_error < 2e-3);
+}
+
+TEST_CASE("A rigid sphere between two walls off the mid-plane does not migrate (Stokes reversibility)", "[solver][walls]") {
+  const Track tr = run(walls + "[[cell]]\nmodel = \"rigid\"\ncenter = [0.2, 0.0, 0.0]\n[numerics]\np = 8\nupsample = 2\ndt = 0.25\nintegrator = \"heun\"\n",
+                       0.5);
+  REQUIRE(tr.finite);
+  INFO("x from " << tr.x.front() << " to " << tr.x.back());
+  // a discretization error, not migration: 1.8e-5 at upsample = 1, 1e-6 at upsample = 2
+  CHECK(std::abs(tr.x.back() - tr.x.front()) < 1e-5);
+}
+
+TEST_CASE("A capsule 0.1R from a wall stays stable for 20 strain units", "[solver][walls][hard]") {
+  // reduced volume 0.98 (semi-axes 0.904 across the gap, 1.14 along the flow), Ca = 0.05; its center
+  // 0.496 from the mid-plane of a gap of 3, so that its surface starts 0.1 from the wall x = 1.5.
+  // The wall images of a cell this close are integrated on the near-field grid (4p).
+  const Track tr = run(walls +
+                           "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = 0.05\n"
+                           "center = [0.496, 0.0, 0.0]\naxis = [0.0, 0.0, 1.0]\n"
+                           "[numerics]\np = 6\nupsample = 2\ndt = 0.02\n",
+                       20.0);
+  INFO("x from " << tr.x.front() << " to " << tr.x.back() << "; max volume error " << tr.volume_error);
+  CHECK(tr.finite);
+  CHECK(tr.volume_error < 1e-3);
+  CHECK(tr.x.back() < tr.x.front() - 0.1);  // away from the wall, towards the mid-plane
+  CHECK(tr.x.back() > -0.05);
+}
