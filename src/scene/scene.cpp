@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "bics/membrane/seed.hpp"
@@ -158,6 +159,52 @@ const toml::table& sub_table(const toml::table& root, const std::string& name, c
   return *n->as_table();
 }
 
+// [placement]: count copies of the one [[cell]] given, centers at random (seed) on the plane x =
+// plane, in a square of the (y, z) plane whose side gives the requested 2D area fraction
+// count pi R^2/side^2 (R = 1), by random sequential addition with a clearance of 0.1 between the
+// cells' bounding spheres.
+void place_randomly(const toml::table& root, const std::string& name, Scene& s) {
+  if (!root.contains("placement")) return;
+  const Reader pl(sub_table(root, "placement", name), name, "[placement]", {"count", "seed", "area_fraction", "plane"},
+                  1);
+  if (s.cells.size() != 1)
+    pl.fail("", "random placement copies one [[cell]] table (the template); this scene has " +
+                    std::to_string(s.cells.size()));
+  const int count = pl.integer("count", 2, 1, 10000);
+  const int seed = pl.integer("seed", 1, 0, 2147483647);
+  if (!pl.has("area_fraction")) pl.fail("area_fraction", "random placement needs the 2D area fraction, e.g. area_fraction = 0.1");
+  const double phi = pl.number("area_fraction", 0.1, 0.0, 0.5, true);
+  const double plane = pl.number("plane", 0.0, -1e6, 1e6) / (s.units.system == "physical" ? s.units.radius_um : 1.0);
+  CellConfig tpl = s.cells[0];
+  // the template's bounding sphere about its center
+  tpl.center = Eigen::Vector3d::Zero();
+  const sh::ShTransform tr(s.numerics.p);
+  const sh::GridVector g = tr.synthesize(initial_shape(tpl, s.numerics.p));
+  double rb = 0;
+  for (Eigen::Index j = 0; j < g[0].size(); ++j) rb = std::max(rb, Eigen::Vector3d(g[0](j), g[1](j), g[2](j)).norm());
+  const double side = std::sqrt(count * M_PI / phi), dmin = 2.0 * rb + 0.1;
+  std::mt19937_64 gen{static_cast<std::uint64_t>(seed)};
+  std::uniform_real_distribution<double> U(-0.5 * side, 0.5 * side);
+  std::vector<Eigen::Vector2d> centers;
+  for (long tries = 0; int(centers.size()) < count; ++tries) {
+    if (tries > 200000L * count)
+      pl.fail("area_fraction", "could not place " + std::to_string(count) + " cells without overlap at area fraction " + fmt(phi) +
+                                   "; lower area_fraction or count");
+    const Eigen::Vector2d c(U(gen), U(gen));
+    bool ok = true;
+    for (const auto& o : centers) ok = ok && (o - c).norm() >= dmin;
+    if (ok) centers.push_back(c);
+  }
+  s.cells.clear();
+  for (const auto& c : centers) {
+    CellConfig cc = tpl;
+    cc.center = Eigen::Vector3d(plane, c[0], c[1]);
+    s.cells.push_back(cc);
+  }
+  s.placement = "random: " + std::to_string(count) + " cells, seed " + std::to_string(seed) + ", area fraction " + fmt(phi) +
+                " (a square of side " + fmt(side) + " in y, z at x = " + fmt(plane) + ")";
+}
+
 void validate_geometry(const Scene& s) {
   const int p = s.numerics.p;
   sh::ShTransform tr(p);
@@ -218,7 +265,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   }
   Scene s;
   s.file = name;
-  const Reader top(root, name, "scene", {"domain", "flow", "cell", "numerics", "output", "units"}, 1);  // unknown tables
+  const Reader top(root, name, "scene", {"domain", "flow", "cell", "numerics", "output", "units", "placement"}, 1);  // unknown tables
 
   // units first: in the physical system lengths are in um, times in s, the shear rate in 1/s,
   // moduli and tensions in uN/m, bending moduli in J; everything is converted to R, 1/shear_rate, mu
@@ -392,6 +439,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       if (c.model == "rigid" || c.viscosity_ratio != 1.0)
         num.fail("integrator", "the semi-implicit scheme handles deformable cells with viscosity_ratio 1 only; "
                                "use \"rk4\" or \"adaptive\" for cell " + std::to_string(c.line));
+  place_randomly(root, name, s);
   validate_geometry(s);
   if (s.lateral == "periodic")
     throw Error(name + ":" + std::to_string(dom.line_of("lateral")) +
@@ -452,6 +500,7 @@ std::string describe(const Scene& s) {
   if (s.walls == "two") o << ", gap W = " << s.gap << " R";
   o << ", lateral " << s.lateral << "\n";
   o << "flow: shear rate " << s.shear_rate << " (u = shear_rate x e_z); units: R = 1, 1/shear rate, mu = 1\n";
+  if (!s.placement.empty()) o << "placement: " << s.placement << "\n";
   if (s.units.system == "physical")
     o << "physical units: R = " << s.units.radius_um << " um, mu = " << s.units.viscosity_mPas << " mPa s, shear rate "
       << s.units.shear_rate_per_s << " 1/s: time unit " << 1.0 / s.units.shear_rate_per_s << " s, stress unit mu gamma_dot = "

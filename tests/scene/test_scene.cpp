@@ -127,3 +127,26 @@ t_end = 0.2
   CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4.0\n" + capsule), Contains("viscosity"));
   CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4.0\nviscosity = 1.0\n" + capsule), Contains("shear rate in 1/s"));
 }
+
+TEST_CASE("Scene: random placement at a 2D area fraction, reproducible by its seed", "[scene]") {
+  const std::string tpl = "[domain]\nwalls = \"two\"\ngap = 3.0\n[[cell]]\nmodel = \"capsule\"\nCa = 0.1\n";
+  auto placed = [&](int seed, double phi) {
+    return parse(tpl + "[placement]\ncount = 5\nseed = " + std::to_string(seed) + "\narea_fraction = " + std::to_string(phi) + "\n");
+  };
+  const scene::Scene a = placed(3, 0.15), b = placed(3, 0.15), c = placed(4, 0.15);
+  REQUIRE(a.cells.size() == 5);
+  double ymax = 0;
+  for (std::size_t i = 0; i < 5; ++i) {
+    CHECK(a.cells[i].center == b.cells[i].center);  // same seed, same cells
+    CHECK(a.cells[i].center.x() == 0.0);              // on the mid-plane
+    ymax = std::max({ymax, std::abs(a.cells[i].center.y()), std::abs(a.cells[i].center.z())});
+    for (std::size_t j = 0; j < i; ++j) CHECK((a.cells[i].center - a.cells[j].center).norm() > 2.0);
+  }
+  CHECK(ymax <= 0.5 * std::sqrt(5 * M_PI / 0.15));  // inside the square of the area fraction
+  CHECK(a.cells[0].center != c.cells[0].center);    // another seed, other cells
+  CHECK_THAT(scene::describe(a), Contains("placement: random: 5 cells, seed 3"));
+  // 40 cells with bounding spheres of radius ~1.15 at 0.5: beyond random sequential packing
+  CHECK_THROWS_WITH(parse(tpl + "[placement]\ncount = 40\narea_fraction = 0.5\n"), Contains("lower area_fraction"));
+  CHECK_THROWS_WITH(parse(tpl + capsule + "[placement]\narea_fraction = 0.1\n"), Contains("copies one [[cell]]"));
+  CHECK_THROWS_WITH(parse(tpl + "[placement]\ncount = 3\n"), Contains("needs the 2D area fraction"));
+}

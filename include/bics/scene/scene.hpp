@@ -55,6 +55,7 @@ struct Units {
 struct Scene {
   std::string file;
   Units units;
+  std::string placement;         // how the cells were placed at random ("" = as given)
   std::string walls = "none";    // "none", "one", "two"
   double wall = 0.0;             // one wall: its position x (fluid at x > wall)
   double gap = 0.0;              // two walls: W (walls at x = -W/2, +W/2)
