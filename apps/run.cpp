@@ -35,13 +35,15 @@ namespace fs = std::filesystem;
 namespace {
 
 struct CellRow {
-  double x, y, z, D, angle, dV, dA;
+  double x, y, z, D, angle, dV, dA, Sxx, Sxz;
 };
+constexpr int kRowFields = 9;
 
 // Diagnostics of this rank's cells gathered on every rank, in global order.
 std::vector<CellRow> gather_rows(const std::vector<CellRow>& local, MPI_Comm comm) {
-  const std::vector<double> all = mpi::allgather(reinterpret_cast<const double*>(local.data()), int(local.size() * 7), comm);
-  std::vector<CellRow> out(all.size() / 7);
+  const std::vector<double> all =
+      mpi::allgather(reinterpret_cast<const double*>(local.data()), int(local.size() * kRowFields), comm);
+  std::vector<CellRow> out(all.size() / kRowFields);
   std::copy(all.begin(), all.end(), reinterpret_cast<double*>(out.data()));
   return out;
 }
@@ -145,6 +147,9 @@ int run(const Args& args) {
   }
   MPI_Barrier(comm);
 
+  // the stresslet columns: cells without viscosity contrast, where it is the membrane load's moment
+  bool stresslets = true;
+  for (const auto& c : s.cells) stresslets = stresslets && c.model != "rigid" && c.viscosity_ratio == 1.0;
   // CSV: header, or on resume the rows up to the checkpoint's time
   const fs::path csv = dir / "diagnostics.csv";
   std::ofstream out;
@@ -165,6 +170,8 @@ int run(const Args& args) {
       for (std::size_t i = 1; i <= ncells; ++i)
         for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "D", "angle", "volume_error", "area_error"})
           out << ",cell" << i << "_" << q;
+      if (stresslets)
+        for (std::size_t i = 1; i <= ncells; ++i) out << ",cell" << i << "_Sxx,cell" << i << "_Sxz";
       if (ncells == 2) out << ",dX,dY,dZ";
       out << "\n";
     }
@@ -174,11 +181,15 @@ int run(const Args& args) {
   sh::ShTransform tp(p);
   auto local_rows = [&]() {
     std::vector<CellRow> rows;
+    const std::vector<sh::ShVector> f = stresslets ? rm.model->loads(sim.shapes()) : std::vector<sh::ShVector>{};
     for (std::size_t i = 0; i < sim.shapes().size(); ++i) {
       const surface::Surface sf(tp, sim.shapes()[i]);
       const Eigen::Vector3d c = sf.centroid();
       const auto td = diagnostics::taylor_deformation(sf);
-      rows.push_back({c.x(), c.y(), c.z(), td.D, td.angle, sim.drift()[i].volume_error, sim.drift()[i].area_error});
+      Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+      if (stresslets) S = diagnostics::stresslet(sf, tp.synthesize(f[i]));
+      rows.push_back({c.x(), c.y(), c.z(), td.D, td.angle, sim.drift()[i].volume_error, sim.drift()[i].area_error, S(0, 0),
+                      S(0, 2)});
     }
     return gather_rows(rows, comm);
   };
@@ -193,6 +204,8 @@ int run(const Args& args) {
       out << "," << r.x << "," << r.y << "," << r.z << "," << vx << "," << vy << "," << vz << "," << r.D << "," << r.angle
           << "," << r.dV << "," << r.dA;
     }
+    if (stresslets)
+      for (const CellRow& r : now) out << "," << r.Sxx << "," << r.Sxz;
     if (now.size() == 2) out << "," << 0.5 * (now[1].x - now[0].x) << "," << now[1].y - now[0].y << "," << now[1].z - now[0].z;
     out << "\n";
     out.flush();

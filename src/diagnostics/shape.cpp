@@ -20,4 +20,14 @@ TaylorDeformation taylor_deformation(const surface::Surface& s) {
   return {(L - B) / (L + B), angle, L, B};
 }
 
+Eigen::Matrix3d stresslet(const surface::Surface& s, const sh::GridVector& f) {
+  const Eigen::Vector3d c = s.centroid();
+  Eigen::Matrix3d D;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) D(a, b) = s.integrate((s.position()[a].array() - c[a]) * f[b].array());
+  Eigen::Matrix3d S = -0.5 * (D + D.transpose());
+  S -= Eigen::Matrix3d::Identity() * (S.trace() / 3.0);
+  return S;
+}
+
 }  // namespace bics::diagnostics

@@ -15,4 +15,10 @@ struct TaylorDeformation {
 };
 TaylorDeformation taylor_deformation(const surface::Surface& s);
 
+/// Stresslet (Batchelor's sign, traceless, mu = 1) of a cell without viscosity contrast whose
+/// membrane exerts the force density f on the fluid: S = -int sym((x - x_c) f) dA + (trace)/3 I,
+/// so that the disturbance far away is u_i = -(3/8 pi) r_i r_j r_k S_jk/r^5 (physics.md section 8;
+/// the wall lift V = -9 S_xx/(64 pi h^2)). f on the grid of s.
+Eigen::Matrix3d stresslet(const surface::Surface& s, const sh::GridVector& f);
+
 }  // namespace bics::diagnostics
