@@ -17,5 +17,6 @@ int accuracy_green(const Args& args);
 int green(const Args& args);
 int check(const Args& args);
 int run(const Args& args);
+int pair(const Args& args);
 
 }  // namespace bics::app

@@ -28,6 +28,8 @@ const char* usage =
     "  run SCENE [-o DIR] [--overwrite|--resume] [--max-steps N]\n"
     "                           run a scene: diagnostics.csv, summary.json, checkpoints\n"
     "  check SCENE              validate a scene, print its parameters and active effects\n"
+    "  pair [-o DIR] [--gaps W1,...] [--t-max T]\n"
+    "                           pair interaction between two walls until dZ is stationary\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule, green\n"
     "  green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--gap W] [--regular] [--stress]\n"
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
     if (cmd == "green") return bics::app::green(args);
     if (cmd == "check") return bics::app::check(args);
     if (cmd == "run") return bics::app::run(args);
+    if (cmd == "pair") return bics::app::pair(args);
     if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), usage);
     return 2;
   } catch (const bics::Error& e) {

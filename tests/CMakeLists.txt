@@ -85,3 +85,11 @@ set_tests_properties("cli:green-two-walls-outside" PROPERTIES ENVIRONMENT "${BIC
 add_test(NAME "cli:accuracy-green" COMMAND bics accuracy green --csv --pairs 10 --tolmin 1e-6)
 set_tests_properties("cli:accuracy-green" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "two-wall-fast,ns-per-tensor,(1e-06|9[.]9+[0-9]*e-07),")
+# bics pair: a short study writes its table (reported as not stationary) and refuses bad input
+add_test(NAME "cli:pair-short" COMMAND bash -c "rm -rf pair-short && $<TARGET_FILE:bics> pair -o pair-short --gaps 3 --t-max 0.3 --window 0.1 && test -s pair-short/orbit-W3.00.csv && grep -q ',no$' pair-short/pair.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli:pair-short" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "W = 3 R: dZ0 = 3[.][0-9]+ R = 1[.]2[0-9]+ W, dX0 = [+]0[.]05[0-9]* R after 0[.]3 strain units [(]NOT stationary[)]")
+add_test(NAME "cli:pair-bad-gap" COMMAND bics pair --gaps 1.5)
+set_tests_properties("cli:pair-bad-gap" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "each gap must lie in")

@@ -1,0 +1,183 @@
+// bics pair [-o DIR] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] [--p P] [--dt DT]
+//           [--t-max T] [--window T] [--tol V]
+//
+// The pair-interaction study between two walls (issue: blood-crystal physics). For each gap W two
+// capsules (reduced volume 0.98, neo-Hookean, capillary number CA in G_s units) start on the
+// mid-plane at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in a laterally unbounded
+// gap, and are advanced until the separation is stationary: the least-squares slope of dZ(t) over
+// the last WINDOW strain units below TOL (in R per strain unit), or until T_MAX (then reported as
+// not stationary). Writes DIR/pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, sign of dX0, strain units, wall
+// seconds, stationary) and DIR/orbit-W<W>.csv (t, dX, dZ) per gap; a gap already in pair.csv is
+// skipped, so an interrupted study continues where it stopped. Plots:
+//   /usr/bin/python3 scripts/plot_pair_study.py DIR
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bics/scene/build.hpp"
+#include "bics/surface/surface.hpp"
+#include "bics/util/error.hpp"
+#include "bics/util/mpi.hpp"
+#include "commands.hpp"
+
+namespace bics::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+const char* pair_usage =
+    "usage: bics pair [-o DIR] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] [--p P] [--dt DT] [--t-max T] "
+    "[--window T] [--tol V]";
+
+std::vector<double> parse_list(const std::string& key, const std::string& v) {
+  std::vector<double> out;
+  std::stringstream ss(v);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t n = 0;
+      out.push_back(std::stod(item, &n));
+      if (n != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw Error(key + " takes comma-separated numbers such as 2.9,3.5,4 (got '" + v + "')");
+    }
+  }
+  require(!out.empty(), key + " needs at least one value");
+  return out;
+}
+double parse_value(const std::string& key, const std::string& v) { return parse_list(key, v).at(0); }
+
+struct Point {
+  double t, dX, dZ;
+};
+}  // namespace
+
+int pair(const Args& args) {
+  std::string out_dir = "out/pair";
+  std::vector<double> gaps = {2.9, 3.5, 4.0, 5.0, 6.0};
+  double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
+  int p = 6;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      require(i + 1 < args.size(), a + " needs a value; " + pair_usage);
+      return args[++i];
+    };
+    if (a == "-o") out_dir = value();
+    else if (a == "--gaps") gaps = parse_list(a, value());
+    else if (a == "--dz0") dz0 = parse_value(a, value());
+    else if (a == "--dx0") dx0 = parse_value(a, value());
+    else if (a == "--ca") Ca = parse_value(a, value());
+    else if (a == "--p") p = int(parse_value(a, value()));
+    else if (a == "--dt") dt = parse_value(a, value());
+    else if (a == "--t-max") t_max = parse_value(a, value());
+    else if (a == "--window") window = parse_value(a, value());
+    else if (a == "--tol") tol = parse_value(a, value());
+    else if (a.rfind("--", 0) == 0 || a == "-h") throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
+    else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
+    else throw Error("bics pair takes no positional arguments (got '" + a + "'); " + pair_usage);
+  }
+  for (double W : gaps) require(W >= 2.5 && W <= 100, "--gaps: each gap must lie in [2.5, 100] (R); a capsule spans 1.8R");
+  require(dz0 > 0.5 && dz0 < 10, "--dz0 (the initial dZ in units of W) must lie in (0.5, 10)");
+  require(std::abs(dx0) < 0.3, "--dx0 must lie in (-0.3, 0.3) (R)");
+  require(window > 0 && t_max > 2 * window, "--t-max must exceed twice --window");
+  require(tol > 0, "--tol must be positive");
+
+  MPI_Comm comm = MPI_COMM_WORLD;
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const fs::path dir(out_dir);
+  const fs::path table = dir / "pair.csv";
+  std::vector<std::string> done;  // lines of gaps already finished
+  if (fs::exists(table)) {
+    std::ifstream in(table);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) done.push_back(line);
+  }
+  if (rank == 0) fs::create_directories(dir);
+  MPI_Barrier(comm);
+  auto finished = [&](double W) {
+    for (const auto& l : done)
+      if (std::abs(std::stod(l.substr(0, l.find(','))) - W) < 1e-9) return true;
+    return false;
+  };
+  if (rank == 0) {
+    std::ofstream o(table, std::ios::trunc);
+    o << "W_over_R,dZ0_over_R,dZ0_over_W,dX0_over_R,sign_dX0,strain_units,wall_seconds,stationary\n";
+    for (const auto& l : done) o << l << "\n";
+  }
+  for (double W : gaps) {
+    if (finished(W)) {
+      if (rank == 0) std::fprintf(stderr, "W = %g R: already in %s, skipped\n", W, table.c_str());
+      continue;
+    }
+    std::ostringstream sc;
+    sc.precision(12);
+    sc << "[domain]\nwalls = \"two\"\ngap = " << W << "\n";
+    for (int s : {-1, 1})
+      sc << "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = " << Ca
+         << "\naxis = [0.0, 0.0, 1.0]\ncenter = [" << s * dx0 << ", 0.0, " << s * 0.5 * dz0 * W << "]\n";
+    sc << "[numerics]\np = " << p << "\nupsample = 2\ndt = " << dt << "\nt_end = " << t_max << "\n";
+    const scene::Scene s = scene::parse_scene(sc.str(), "pair W = " + std::to_string(W));
+    scene::RunModel m = scene::build(s, comm);
+    solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s));
+    const sh::ShTransform tp(p);
+    auto centroids = [&]() {
+      std::vector<double> local;
+      for (const auto& x : sim.shapes()) {
+        const Eigen::Vector3d c = surface::Surface(tp, x).centroid();
+        local.insert(local.end(), {c.x(), c.y(), c.z()});
+      }
+      return mpi::allgather(local.data(), int(local.size()), comm);
+    };
+    std::vector<Point> orbit;
+    auto record = [&]() {
+      const std::vector<double> c = centroids();
+      orbit.push_back({sim.time(), 0.5 * (c[3] - c[0]), c[5] - c[2]});
+    };
+    record();
+    const auto t0 = std::chrono::steady_clock::now();
+    bool stationary = false;
+    double next = 0.1;
+    while (sim.time() < t_max - 1e-9 && !stationary) {
+      sim.step(next);
+      if (sim.time() < next - 1e-9) continue;
+      next += 0.1;
+      record();
+      if (sim.time() >= 2 * window) {
+        double tm = 0, zm = 0, num = 0, den = 0;
+        int n = 0;
+        for (const Point& q : orbit)
+          if (q.t >= sim.time() - window - 1e-9) tm += q.t, zm += q.dZ, ++n;
+        tm /= n, zm /= n;
+        for (const Point& q : orbit)
+          if (q.t >= sim.time() - window - 1e-9) num += (q.t - tm) * (q.dZ - zm), den += (q.t - tm) * (q.t - tm);
+        stationary = std::abs(num / den) < tol;
+      }
+      if (rank == 0 && orbit.size() % 50 == 1)
+        std::fprintf(stderr, "W = %g R: t = %.4g  dZ = %.4f (%.4f W)  dX = %.4f\n", W, sim.time(), orbit.back().dZ,
+                     orbit.back().dZ / W, orbit.back().dX);
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (rank == 0) {
+      std::ofstream o(dir / ("orbit-W" + std::to_string(W).substr(0, std::to_string(W).find('.') + 3) + ".csv"));
+      o.precision(10);
+      o << "t,dX,dZ\n";
+      for (const Point& q : orbit) o << q.t << "," << q.dX << "," << q.dZ << "\n";
+      const Point& f = orbit.back();
+      std::ofstream t(table, std::ios::app);
+      t.precision(8);
+      t << W << "," << f.dZ << "," << f.dZ / W << "," << f.dX << "," << (f.dX > 0 ? 1 : f.dX < 0 ? -1 : 0) << "," << f.t << ","
+        << wall << "," << (stationary ? "yes" : "no") << "\n";
+      std::printf("W = %g R: dZ0 = %.5f R = %.5f W, dX0 = %+.5f R after %.4g strain units (%s), %.0f s\n", W, f.dZ, f.dZ / W,
+                  f.dX, f.t, stationary ? "stationary" : "NOT stationary", wall);
+    }
+  }
+  return 0;
+}
+
+}  // namespace bics::app

@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""Plots of a `bics pair` study: DIR/pair-dz0.png (dZ0 versus W with the theory's stable 1.805 W
+and unstable 0.409 W branches) and DIR/pair-orbits.png (dX(t) versus dZ(t) per gap).
+
+    /usr/bin/python3 scripts/plot_pair_study.py out/pair
+"""
+import csv
+import glob
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(d):
+    with open(os.path.join(d, "pair.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit(f"{d}/pair.csv holds no gaps yet")
+    W = [float(r["W_over_R"]) for r in rows]
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    w = [min(W) * 0.9, max(W) * 1.1]
+    ax.plot(w, [1.805 * x for x in w], "k-", lw=0.8, label="theory, stable: 1.805 W")
+    ax.plot(w, [0.409 * x for x in w], "k--", lw=0.8, label="theory, unstable: 0.409 W")
+    for r in rows:
+        st = r["stationary"] == "yes"
+        ax.plot(float(r["W_over_R"]), float(r["dZ0_over_R"]), "o" if st else "x", color="C0" if st else "C3")
+    ax.set_xlabel("W / R")
+    ax.set_ylabel("dZ0 / R")
+    ax.set_title("pair distance (o stationary, x not)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "pair-dz0.png"), dpi=130)
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    for path in sorted(glob.glob(os.path.join(d, "orbit-W*.csv"))):
+        with open(path) as f:
+            o = list(csv.DictReader(f))
+        gap = float(os.path.basename(path)[len("orbit-W"):-len(".csv")])
+        ax.plot([float(q["dZ"]) / gap for q in o], [float(q["dX"]) for q in o], label=f"W = {gap:g} R")
+    ax.axvline(1.805, color="k", lw=0.8)
+    ax.set_xlabel("dZ / W")
+    ax.set_ylabel("dX / R")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "pair-orbits.png"), dpi=130)
+    print("wrote", os.path.join(d, "pair-dz0.png"), "and", os.path.join(d, "pair-orbits.png"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "out/pair")
