@@ -68,6 +68,7 @@ add_library(bics_core
   src/kernels/two_wall_exact.cpp
   src/kernels/two_wall_table.cpp
   src/kernels/two_wall_kernel.cpp
+  src/kernels/two_wall_periodic.cpp
   src/quadrature/sources.cpp
   src/quadrature/singular.cpp
   src/quadrature/near.cpp

@@ -217,3 +217,52 @@ TEST_CASE("Two walls: Faxen's third-order coefficient 0.418 from the Laplacian o
   INFO("(1/4) lap G'_zz = " << 0.25 * lap);
   CHECK(0.25 * lap == Approx(0.418).epsilon(1e-3));
 }
+
+TEST_CASE("Two walls in a periodic box: periodic and symmetric and equal to the direct image sum for a force pair", "[kernels][walls]") {
+  const double W = 3.0, Ly = 6.0, Lz = 8.0;
+  kernels::TwoWallTable::Options o;
+  o.tol = 1e-6;
+  const TwoWallKernel base(W, o);
+  const kernels::PeriodicTwoWall G(base, Ly, Lz);
+  const Eigen::Vector3d x(0.4, 0.3, -0.7), y1(-0.5, 1.1, 0.9), y2(0.2, -0.6, 1.4);
+  const Eigen::Matrix3d g = G.tensor(x, y1, false);
+  CHECK((G.tensor(x + Eigen::Vector3d(0, Ly, 0), y1, false) - g).cwiseAbs().maxCoeff() < 1e-9 * g.cwiseAbs().maxCoeff());
+  CHECK((G.tensor(x + Eigen::Vector3d(0, 0, -2 * Lz), y1, false) - g).cwiseAbs().maxCoeff() < 1e-9 * g.cwiseAbs().maxCoeff());
+  CHECK((G.tensor(y1, x, false).transpose() - g).cwiseAbs().maxCoeff() < 1e-8 * g.cwiseAbs().maxCoeff());
+  // opposite forces along the walls at y1 and y2 (no net force) at different heights: their
+  // Hele-Shaw dipoles A(x_t, x_s) F do not cancel, so the image sum converges only conditionally.
+  // Summed over a disk of images (radius 240, base kernel) it must equal the periodic-pressure
+  // value minus the disk's depolarization pi/(Ly Lz) times the net dipole.
+  const Eigen::Vector3d F(0.0, 0.6, 0.8);
+  const Eigen::Vector3d u = (G.tensor(x, y1, false) - G.tensor(x, y2, false)) * F;
+  Eigen::Vector3d direct = Eigen::Vector3d::Zero();
+  const double Rb = 240.0;
+  for (int m = -int(Rb / Ly) - 1; m <= int(Rb / Ly) + 1; ++m)
+    for (int n = -int(Rb / Lz) - 1; n <= int(Rb / Lz) + 1; ++n) {
+      const Eigen::Vector3d L(0.0, m * Ly, n * Lz);
+      if (L.norm() > Rb) continue;
+      direct += (base.tensor(x, y1 + L, false) - base.tensor(x, y2 + L, false)) * F;
+    }
+  auto A = [&](const Eigen::Vector3d& s) {
+    const double xt = x[0] + 0.5 * W, xs = s[0] + 0.5 * W;
+    return 12.0 * xt * (W - xt) * xs * (W - xs) / (W * W * W);
+  };
+  Eigen::Vector3d depol = Eigen::Vector3d::Zero();
+  depol.tail<2>() = M_PI / (Ly * Lz) * (A(y1) - A(y2)) * F.tail<2>();
+  INFO("periodic " << u.transpose() << ", direct over a disk " << direct.transpose() << ", depolarization " << depol.transpose());
+  CHECK((u - depol - direct).norm() < 1e-4 * u.norm());
+  CHECK(depol.norm() > 1e-2 * u.norm());  // the convention matters at this level
+  // the regular part at a coincident point: the unbounded gap's plus the images, with the same
+  // disk-sum relation for the single force's dipole A(x, x) F
+  const Eigen::Matrix3d r = G.tensor(x, x, true);
+  Eigen::Matrix3d images = base.tensor(x, x, true);
+  for (int m = -int(Rb / Ly) - 1; m <= int(Rb / Ly) + 1; ++m)
+    for (int n = -int(Rb / Lz) - 1; n <= int(Rb / Lz) + 1; ++n) {
+      const Eigen::Vector3d L(0.0, m * Ly, n * Lz);
+      if (L.norm() > Rb || (m == 0 && n == 0)) continue;
+      images += base.tensor(x, x + L, false);
+    }
+  images.block<2, 2>(1, 1) += M_PI / (Ly * Lz) * A(x) * Eigen::Matrix2d::Identity();
+  INFO("regular part, periodic\n" << r << "\nfrom the images\n" << images);
+  CHECK((r - images).cwiseAbs().maxCoeff() < 1e-4 * r.cwiseAbs().maxCoeff());
+}

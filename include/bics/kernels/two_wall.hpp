@@ -123,3 +123,34 @@ class TwoWallKernel : public Kernel {
 };
 
 }  // namespace bics::kernels
+
+namespace bics::kernels {
+
+/// The two-wall kernel laterally periodic with the box Ly x Lz (y, z):
+///   G_per(x, y) = sum over (m, n) of G(x, y + m Ly e_y + n Lz e_z).
+/// Images closer than rho_c (laterally) are summed with the base kernel; for all others G is the
+/// Hele-Shaw dipole A(x_t, x_s) (2 rr/r^2 - I)/r^2 to within exp(-pi rho_c/W), and their sum is the
+/// lattice sum of that dipole (rows of csc^2 along z, exponentially convergent over the rows along y)
+/// minus the dipoles of the near images. That lattice sum converges only conditionally (a force-free
+/// cell off the mid-plane still has a net Hele-Shaw dipole, its forces weighted by x'(W - x'));
+/// its value here is the periodic-pressure (Ewald) one: no mean pressure gradient along the walls,
+/// as in a box with periodic boundaries. (Summed over a disk of images instead, the result is
+/// lower by pi/(Ly Lz) times the net dipole: tested.)
+class PeriodicTwoWall {
+ public:
+  /// base: a two-wall kernel of the same gap; rho_c: the radius of the directly summed images
+  /// (default: the base table's rho_far, beyond which it is the Hele-Shaw term to its tolerance).
+  PeriodicTwoWall(const TwoWallKernel& base, double Ly, double Lz, double rho_c = 0.0);
+  /// G_per (or G_per minus the free-space Stokeslet of the image y itself when regular).
+  Eigen::Matrix3d tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, bool regular) const;
+  /// The lattice sum over all (m, n) of (2 rr/r^2 - I)/r^2, r = rho - (m Ly, n Lz), as the (y, z)
+  /// block (periodic-pressure value), optionally without the term (0, 0) (finite at rho = 0 then).
+  Eigen::Matrix2d dipole_lattice(const Eigen::Vector2d& rho, bool exclude_central = false) const;
+  double rho_c() const { return rho_c_; }
+
+ private:
+  const TwoWallKernel& base_;
+  double Ly_, Lz_, rho_c_;
+};
+
+}  // namespace bics::kernels
