@@ -1,5 +1,5 @@
 // bics green --walls none|one|two [--wall X] [--side +1|-1] [--gap W] --source x,y,z --target x,y,z
-//            [--regular] [--stress] [--exact|--fast [--tol T]]
+//            [--regular] [--stress] [--exact|--fast [--tol T]] [--periodic Ly,Lz]
 //
 // Prints the 3x3 Green's function G of the domain (row: velocity component, column: force
 // component; u = G F/(8 pi mu), mu = 1), or with --regular G minus the free-space Stokeslet
@@ -47,6 +47,7 @@ int green(const Args& args) {
   double wall = 0.0, gap = 0.0, tol = 1e-6;
   int side = 1;
   bool regular = false, stress = false, have_source = false, have_target = false, have_gap = false;
+  double box_y = 0, box_z = 0;
   Eigen::Vector3d source, target;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -65,15 +66,21 @@ int green(const Args& args) {
     else if (a == "--exact") evaluator = "exact";
     else if (a == "--fast") evaluator = "fast";
     else if (a == "--tol") tol = parse_number(a, value());
-    else if (a == "--periodic")
-      throw Error("--periodic: lateral periodicity is not implemented in this version (the two-wall kernel is for a "
-                  "laterally unbounded gap)");
+    else if (a == "--periodic") {
+      const std::string v = value();
+      const auto c = v.find(',');
+      require(c != std::string::npos, "--periodic takes the box as Ly,Lz, e.g. --periodic 18,36");
+      box_y = parse_number(a, v.substr(0, c));
+      box_z = parse_number(a, v.substr(c + 1));
+      require(box_y > 0 && box_z > 0, "--periodic: the box lengths must be positive");
+    }
     else throw Error("bics green: unknown argument '" + a + "'; " + green_usage);
   }
   require(!walls.empty(), std::string("bics green needs --walls none|one|two; ") + green_usage);
   require(have_source && have_target, std::string("bics green needs --source and --target; ") + green_usage);
   require(regular || (target - source).norm() > 0,
           "source and target coincide: G is singular there (use --regular for G minus the free-space Stokeslet)");
+  require(box_y == 0 || walls == "two", "--periodic applies to --walls two only");
   Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
   std::array<Eigen::Matrix3d, 3> T{};
   // the stress kernel T_ijk(y, x): stress at the source point y of the flow due to a force e_i at the target x
@@ -102,8 +109,14 @@ int green(const Args& args) {
       o.tol = tol;
       k = std::make_unique<kernels::TwoWallKernel>(gap, o);
     }
-    G = k->tensor(target, source, regular);
-    if (stress) T = k->stress(source, target, regular);
+    if (box_y > 0) {
+      require(!stress, "--stress: the periodic stress kernel is not implemented yet");
+      require(evaluator == "fast", "--periodic uses the tabulated kernel; drop --exact");
+      G = kernels::PeriodicTwoWall(*k, box_y, box_z).tensor(target, source, regular);
+    } else {
+      G = k->tensor(target, source, regular);
+      if (stress) T = k->stress(source, target, regular);
+    }
   } else {
     throw Error("--walls takes none, one or two (got '" + walls + "')");
   }

@@ -206,7 +206,12 @@ int run(const Args& args) {
     }
     if (stresslets)
       for (const CellRow& r : now) out << "," << r.Sxx << "," << r.Sxz;
-    if (now.size() == 2) out << "," << 0.5 * (now[1].x - now[0].x) << "," << now[1].y - now[0].y << "," << now[1].z - now[0].z;
+    if (now.size() == 2) {
+      // the minimum image in a periodic box
+      double dy = now[1].y - now[0].y, dz = now[1].z - now[0].z;
+      if (s.lateral == "periodic") dy -= s.box_y * std::round(dy / s.box_y), dz -= s.box_z * std::round(dz / s.box_z);
+      out << "," << 0.5 * (now[1].x - now[0].x) << "," << dy << "," << dz;
+    }
     out << "\n";
     out.flush();
   };

@@ -1,7 +1,11 @@
 #include <cmath>
 #include <complex>
 
+#include <sstream>
+
+#include "bics/kernels/blake.hpp"
 #include "bics/kernels/two_wall.hpp"
+#include "bics/util/log.hpp"
 #include "bics/util/error.hpp"
 
 namespace bics::kernels {
@@ -78,6 +82,52 @@ Eigen::Matrix3d PeriodicTwoWall::tensor(const Eigen::Vector3d& x, const Eigen::V
   if (rho.norm() >= rho_c_) far += dipole(rho);
   G.block<2, 2>(1, 1) += A * far;
   return G;
+}
+
+PeriodicTwoWallKernel::PeriodicTwoWallKernel(double gap, const TwoWallTable::Options& opt, double Ly, double Lz)
+    : base_(gap, opt), per_(base_, Ly, Lz), Ly_(Ly), Lz_(Lz) {}
+
+std::string PeriodicTwoWallKernel::name() const {
+  std::ostringstream s;
+  s << base_.name() << ", periodic box " << Ly_ << " x " << Lz_;
+  return s.str();
+}
+
+Eigen::Vector3d PeriodicTwoWallKernel::lattice_shift(const Eigen::Vector3d& d) const {
+  return {0.0, Ly_ * std::round(d[1] / Ly_), Lz_ * std::round(d[2] / Lz_)};
+}
+
+namespace {
+template <class F>
+void pair_sum(const Points& x, const Points& y, const Points& q, Points& u, F&& tensor) {
+  log::Scope scope(log::event("KernelTwoWallPeriodic"));
+  for (Eigen::Index t = 0; t < x.rows(); ++t)
+    for (Eigen::Index s = 0; s < y.rows(); ++s)
+      u.row(t) += (tensor(Eigen::Vector3d(x.row(t).transpose()), Eigen::Vector3d(y.row(s).transpose())) * q.row(s).transpose()).transpose();
+}
+[[noreturn]] void no_double_layer() {
+  throw Error("the periodic two-wall kernel has no double layer yet: in a periodic box every cell must be deformable "
+              "with viscosity_ratio = 1");
+}
+}  // namespace
+
+void PeriodicTwoWallKernel::stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
+  pair_sum(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, false); });
+}
+void PeriodicTwoWallKernel::regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
+  pair_sum(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, true); });
+}
+void PeriodicTwoWallKernel::image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
+  base_.image_stokeslet(x, y, q, u);
+}
+void PeriodicTwoWallKernel::smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
+  const double h = 0.5 * base_.gap();
+  pair_sum(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return Eigen::Matrix3d(per_.tensor(a, b, true) - blake_tensor(a, b, -h, 1, true) - blake_tensor(a, b, h, -1, true));
+  });
+}
+void PeriodicTwoWallKernel::stresslet(const Points&, const Points&, const Points&, const Points&, Points&) const {
+  no_double_layer();
 }
 
 }  // namespace bics::kernels

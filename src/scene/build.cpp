@@ -16,7 +16,8 @@ RunModel build(const Scene& s, MPI_Comm comm) {
     o.tol = s.numerics.kernel_tol;
     o.cache = s.numerics.kernel_cache;
     o.comm = comm;
-    m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap, o);
+    if (s.lateral == "periodic") m.kernel = std::make_unique<kernels::PeriodicTwoWallKernel>(s.gap, o, s.box_y, s.box_z);
+    else m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap, o);
   }
   const int p = s.numerics.p, q = s.numerics.upsample * p;
   solver::Discretization d;

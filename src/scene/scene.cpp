@@ -441,9 +441,16 @@ Scene parse_scene(const std::string& text, const std::string& name) {
                                "use \"rk4\" or \"adaptive\" for cell " + std::to_string(c.line));
   place_randomly(root, name, s);
   validate_geometry(s);
-  if (s.lateral == "periodic")
-    throw Error(name + ":" + std::to_string(dom.line_of("lateral")) +
-                ": [domain] lateral: periodic boxes are not implemented in this version; use \"unbounded\"");
+  if (s.lateral == "periodic") {
+    if (s.walls != "two")
+      dom.fail("lateral", "periodic boxes are implemented between two walls only; set walls = \"two\" or lateral = \"unbounded\"");
+    if (s.numerics.kernel == "exact")
+      num.fail("kernel", "a periodic box needs the tabulated kernel; remove kernel = \"exact\"");
+    for (const auto& c : s.cells)
+      if (c.model == "rigid" || c.viscosity_ratio != 1.0)
+        dom.fail("lateral", "in a periodic box every cell must be deformable with viscosity_ratio = 1 (the periodic double "
+                            "layer is not implemented); see cell at line " + std::to_string(c.line));
+  }
   return s;
 }
 
@@ -498,7 +505,9 @@ std::string describe(const Scene& s) {
   o << "domain: walls = " << s.walls;
   if (s.walls == "one") o << " at x = " << s.wall << " (fluid at x > " << s.wall << ")";
   if (s.walls == "two") o << ", gap W = " << s.gap << " R";
-  o << ", lateral " << s.lateral << "\n";
+  o << ", lateral " << s.lateral;
+  if (s.lateral == "periodic") o << " (box L_y x L_z = " << s.box_y << " x " << s.box_z << ")";
+  o << "\n";
   o << "flow: shear rate " << s.shear_rate << " (u = shear_rate x e_z); units: R = 1, 1/shear rate, mu = 1\n";
   if (!s.placement.empty()) o << "placement: " << s.placement << "\n";
   if (s.units.system == "physical")

@@ -102,6 +102,8 @@ struct VelocitySolver::Cells {
   std::vector<quadrature::SurfaceSources> src_img, src_p;  // this rank's cells
   Points yi_all, ni_all, yp_all, np_all;                 // gathered
   std::vector<int> owner_i, owner_p;
+  // every cell's mean source position, for the lattice shift of periodic kernels
+  std::vector<Eigen::Vector3d> center_all;
 };
 
 namespace {
@@ -120,21 +122,27 @@ Points stack_rows(const std::vector<Points>& parts) {
 }
 }  // namespace
 
-void VelocitySolver::add_wall_part(const Cells& cells, const Points& xt, const Points& qi_all, const Points& qp_all,
+Eigen::RowVector3d VelocitySolver::shift(const Cells& cells, int gi, int gj) const {
+  if (gi == gj) return Eigen::RowVector3d::Zero();
+  return kernel_.lattice_shift(cells.center_all[gi] - cells.center_all[gj]).transpose();
+}
+
+void VelocitySolver::add_wall_part(const Cells& cells, int gi, const Points& xt, const Points& qi_all, const Points& qp_all,
                                    bool double_layer, Points& acc) const {
-  // images on each cell's image grid, the smooth part on the order-p grid (sums of kernel x weight)
+  // images on each cell's image grid, the smooth part on the order-p grid (sums of kernel x weight);
+  // each source cell at its periodic image nearest the target cell (periodic kernels)
   auto skip = [&](int gj) { return double_layer ? cells.c_all[gj] == 0.0 : bool(cells.f_zero_all[gj]); };
   for_each_source_block(cells.owner_i, [&](int gj, auto rows) {
     if (skip(gj)) return;
-    if (double_layer)
-      kernel_.image_stresslet(xt, cells.yi_all(rows, Eigen::all), cells.ni_all(rows, Eigen::all), qi_all(rows, Eigen::all), acc);
-    else kernel_.image_stokeslet(xt, cells.yi_all(rows, Eigen::all), qi_all(rows, Eigen::all), acc);
+    const Points y = cells.yi_all(rows, Eigen::all).rowwise() + shift(cells, gi, gj);
+    if (double_layer) kernel_.image_stresslet(xt, y, cells.ni_all(rows, Eigen::all), qi_all(rows, Eigen::all), acc);
+    else kernel_.image_stokeslet(xt, y, qi_all(rows, Eigen::all), acc);
   });
   for_each_source_block(cells.owner_p, [&](int gj, auto rows) {
     if (skip(gj)) return;
-    if (double_layer)
-      kernel_.smooth_stresslet(xt, cells.yp_all(rows, Eigen::all), cells.np_all(rows, Eigen::all), qp_all(rows, Eigen::all), acc);
-    else kernel_.smooth_stokeslet(xt, cells.yp_all(rows, Eigen::all), qp_all(rows, Eigen::all), acc);
+    const Points y = cells.yp_all(rows, Eigen::all).rowwise() + shift(cells, gi, gj);
+    if (double_layer) kernel_.smooth_stresslet(xt, y, cells.np_all(rows, Eigen::all), qp_all(rows, Eigen::all), acc);
+    else kernel_.smooth_stokeslet(xt, y, qp_all(rows, Eigen::all), acc);
   });
 }
 
@@ -185,7 +193,8 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
     const Points xt = quadrature::to_points(cells.on_p[i].position());
     for_each_source_block(cells.owner_all, [&](int gj, auto rows) {
       if (cells.c_all[gj] == 0.0) return;
-      const Points ys = cells.y_all(rows, Eigen::all), ns = cells.n_all(rows, Eigen::all), ms = m_all(rows, Eigen::all);
+      const Eigen::RowVector3d sh = shift(cells, gi, gj);
+      const Points ys = cells.y_all(rows, Eigen::all).rowwise() + sh, ns = cells.n_all(rows, Eigen::all), ms = m_all(rows, Eigen::all);
       if (gj == gi) {  // the own body: only the kernel's regular remainder (the singular part is above)
         if (kernel_.has_regular_part() && !cells.split) kernel_.regular_stresslet(xt, ys, ns, ms, acc);
         return;
@@ -198,7 +207,7 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
             return Points(r * inv8pi);
           },
           [&](const Points& sub) {
-            Points r = cells.c_all[gj] * near_field(cells, gj).double_layer(uc_all[gj], sub);
+            Points r = cells.c_all[gj] * near_field(cells, gj).double_layer(uc_all[gj], Points(sub.rowwise() - sh));
             if (kernel_.has_regular_part() && !cells.split) {
               Points g = Points::Zero(sub.rows(), 3);
               kernel_.regular_stresslet(sub, ys, ns, ms, g);
@@ -208,7 +217,7 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
           },
           direct);
     });
-    if (cells.split) add_wall_part(cells, xt, mi_all, mp_all, true, acc);
+    if (cells.split) add_wall_part(cells, gi, xt, mi_all, mp_all, true, acc);
     out[i] += acc * inv8pi + direct;
   }
 }
@@ -376,10 +385,15 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
   const Points completion_all = allgather_rows(completion_local, comm_);
   cells.owner_all.resize(own_all.rows());
   cells.c_all.assign(ncells, 0.0);
+  cells.center_all.assign(ncells, Eigen::Vector3d::Zero());
+  std::vector<int> count(ncells, 0);
   for (Eigen::Index s = 0; s < own_all.rows(); ++s) {
     cells.owner_all[s] = int(own_all(s, 0));
     cells.c_all[cells.owner_all[s]] = own_all(s, 1);
+    cells.center_all[cells.owner_all[s]] += cells.y_all.row(s).transpose();
+    ++count[cells.owner_all[s]];
   }
+  for (int j = 0; j < ncells; ++j) cells.center_all[j] /= std::max(count[j], 1);
   // near-singular data: every cell's coefficients, near-zone widths, zero-load flags
   near_targets_ = 0;
   {
@@ -418,7 +432,8 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     log::Scope scope(log::event("FarField"));
     Points acc = Points::Zero(xt.rows(), 3), direct = Points::Zero(xt.rows(), 3);
     for_each_source_block(cells.owner_all, [&](int gj, auto rows) {
-      const Points ys = cells.y_all(rows, Eigen::all), qs = q_all(rows, Eigen::all);
+      const Eigen::RowVector3d sh = shift(cells, gi, gj);
+      const Points ys = cells.y_all(rows, Eigen::all).rowwise() + sh, qs = q_all(rows, Eigen::all);
       if (gj == gi) {
         if (kernel_.has_regular_part() && !cells.split) kernel_.regular_stokeslet(xt, ys, qs, acc);
         return;
@@ -433,7 +448,7 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
           },
           [&](const Points& sub) {
             near_targets_ += int(sub.rows());
-            Points r = near_field(cells, gj).single_layer(cells.f_all[gj], sub);
+            Points r = near_field(cells, gj).single_layer(cells.f_all[gj], Points(sub.rowwise() - sh));
             if (kernel_.has_regular_part() && !cells.split) {
               Points g = Points::Zero(sub.rows(), 3);
               kernel_.regular_stokeslet(sub, ys, qs, g);
@@ -443,7 +458,7 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
           },
           direct);
     });
-    if (cells.split) add_wall_part(cells, xt, qi_all, qp_all, false, acc);
+    if (cells.split) add_wall_part(cells, gi, xt, qi_all, qp_all, false, acc);
     for (Eigen::Index r = 0; r < completion_all.rows(); r += 3) {
       const Points xc = completion_all.row(r), F = completion_all.row(r + 1);
       kernel_.stokeslet(xt, xc, F, acc);

@@ -81,6 +81,11 @@ TEST_CASE("Scene: resolution and box checks", "[scene]") {
   CHECK_THROWS_WITH(parse("[numerics]\np = 48\nupsample = 3\n" + capsule), Contains("exceeds 128"));
   CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\nbox = [1.5, 20]\n" + capsule), Contains("does not fit in the periodic box"));
   CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\n" + capsule), Contains("needs its box"));
+  CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\nbox = [18, 36]\n" + capsule), Contains("between two walls only"));
+  const std::string pbox = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [18, 36]\n";
+  CHECK_THROWS_WITH(parse(pbox + "[[cell]]\nmodel = \"rigid\"\n"), Contains("viscosity_ratio = 1"));
+  CHECK_THROWS_WITH(parse(pbox + capsule + "viscosity_ratio = 5.0\n"), Contains("periodic double layer is not implemented"));
+  CHECK_THAT(scene::describe(parse(pbox + capsule)), Contains("box L_y x L_z = 18 x 36"));
   CHECK_THROWS_WITH(parse("[domain]\nwalls = \"two\"\n" + capsule), Contains("need the gap"));
 }
 

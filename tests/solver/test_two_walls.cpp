@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bics/scene/build.hpp"
+#include "bics/surface/shapes.hpp"
 #include "bics/surface/surface.hpp"
 
 using namespace bics;
@@ -75,4 +76,40 @@ TEST_CASE("A capsule 0.1R from a wall stays stable for 20 strain units", "[solve
   CHECK(tr.volume_error < 1e-3);
   CHECK(tr.x.back() < tr.x.front() - 0.1);  // away from the wall, towards the mid-plane
   CHECK(tr.x.back() > -0.05);
+}
+
+TEST_CASE("A periodic box between two walls: images across the boundary, and the unbounded gap as the box grows",
+          "[solver][walls]") {
+  auto velocities = [](const std::string& domain, double z2) {
+    const std::string text = domain +
+                             "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.05, 0.0, -1.4]\n"
+                             "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.05, 0.0, " +
+                             std::to_string(z2) + "]\n[numerics]\np = 6\n";
+    const scene::Scene s = scene::parse_scene(text, "periodic.toml");
+    scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
+    // a deformed start so that the membranes carry loads
+    std::vector<sh::ShVector> x = m.initial;
+    for (auto& c : x) c = surface::shapes::smoothly_deformed(c, 0.05);
+    return m.model->velocity(x);
+  };
+  const std::string box = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [6.0, 8.0]\n";
+  // the second cell one box length further: the same suspension
+  const auto a = velocities(box, 1.4), b = velocities(box, 1.4 - 8.0);
+  double d = 0, m = 0;
+  for (std::size_t i = 0; i < 2; ++i)
+    for (int c = 0; c < 3; ++c) d = std::max(d, (a[i][c].c - b[i][c].c).cwiseAbs().maxCoeff()), m = std::max(m, a[i][c].c.cwiseAbs().maxCoeff());
+  INFO("largest difference " << d << " of " << m);
+  CHECK(d < 1e-9 * m);
+  // a large box approaches the unbounded gap, a small one does not
+  const auto big = velocities("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [80.0, 80.0]\n", 1.4);
+  const auto free = velocities("[domain]\nwalls = \"two\"\ngap = 3.0\n", 1.4);
+  double db = 0, ds = 0;
+  for (std::size_t i = 0; i < 2; ++i)
+    for (int c = 0; c < 3; ++c) {
+      db = std::max(db, (big[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
+      ds = std::max(ds, (a[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
+    }
+  INFO("box 80 x 80: " << db << ", box 6 x 8: " << ds << " from the unbounded gap");
+  CHECK(db < 1e-3 * m);
+  CHECK(ds > 10 * db);
 }

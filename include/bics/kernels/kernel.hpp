@@ -45,6 +45,9 @@ class Kernel {
   virtual void smooth_stresslet(const Points&, const Points&, const Points&, const Points&, Points&) const {}
   /// Distance from x to the nearest wall (infinity without walls).
   virtual double wall_distance(const Eigen::Vector3d&) const { return INFINITY; }
+  /// Laterally periodic kernels: the lattice vector L that makes d - L shortest (d = target - source);
+  /// the solver adds it to a source cell's points for its near-field parts. Zero otherwise.
+  virtual Eigen::Vector3d lattice_shift(const Eigen::Vector3d&) const { return Eigen::Vector3d::Zero(); }
 };
 
 /// Unbounded fluid: G = S, T = T_free, no regular remainder.

@@ -154,3 +154,31 @@ class PeriodicTwoWall {
 };
 
 }  // namespace bics::kernels
+
+namespace bics::kernels {
+
+/// The periodic two-wall kernel for the solver (single layer only: cells without viscosity
+/// contrast). Its images and smooth parts are those of the given pair of points; the solver
+/// shifts each source cell to its image nearest the target cell (lattice_shift).
+class PeriodicTwoWallKernel : public Kernel {
+ public:
+  PeriodicTwoWallKernel(double gap, const TwoWallTable::Options& opt, double Ly, double Lz);
+  std::string name() const override;
+  void stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
+  bool has_regular_part() const override { return true; }
+  void regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  bool splits_regular_part() const override { return true; }
+  void image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  double wall_distance(const Eigen::Vector3d& x) const override { return base_.wall_distance(x); }
+  Eigen::Vector3d lattice_shift(const Eigen::Vector3d& d) const override;
+  const PeriodicTwoWall& periodic() const { return per_; }
+
+ private:
+  TwoWallKernel base_;
+  PeriodicTwoWall per_;
+  double Ly_, Lz_;
+};
+
+}  // namespace bics::kernels

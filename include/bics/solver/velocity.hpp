@@ -87,8 +87,9 @@ class VelocitySolver {
   struct Cells;
   // y += the double-layer part of the operator for densities u (grid values, local cells)
   void apply_double_layer(const Cells& cells, const std::vector<Points>& u, std::vector<Points>& out) const;
-  void add_wall_part(const Cells& cells, const Points& xt, const Points& qi_all, const Points& qp_all, bool double_layer,
-                     Points& acc) const;
+  void add_wall_part(const Cells& cells, int gi, const Points& xt, const Points& qi_all, const Points& qp_all,
+                     bool double_layer, Points& acc) const;
+  Eigen::RowVector3d shift(const Cells& cells, int gi, int gj) const;
   // the operator of the second-kind system on this rank's unknowns
   void apply(const Cells& cells, const double* in, double* out) const;
   // the near field of global cell gj, made on first use
