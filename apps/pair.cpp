@@ -1,10 +1,10 @@
 // bics pair [-o DIR] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] [--p P] [--dt DT]
-//           [--t-max T] [--window T] [--tol V]
+//           [--t-max T] [--window T] [--tol V] [--box Ly,Lz]
 //
 // The pair-interaction study between two walls (issue: blood-crystal physics). For each gap W two
 // capsules (reduced volume 0.98, neo-Hookean, capillary number CA in G_s units) start on the
 // mid-plane at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in a laterally unbounded
-// gap, and are advanced until the separation is stationary: the least-squares slope of dZ(t) over
+// gap or a periodic box Ly x Lz (then dZ is the minimum image), and are advanced until the separation is stationary: the least-squares slope of dZ(t) over
 // the last WINDOW strain units below TOL (in R per strain unit), or until T_MAX (then reported as
 // not stationary). Writes DIR/pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, sign of dX0, strain units, wall
 // seconds, stationary) and DIR/orbit-W<W>.csv (t, dX, dZ) per gap; a gap already in pair.csv is
@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 namespace {
 const char* pair_usage =
     "usage: bics pair [-o DIR] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] [--p P] [--dt DT] [--t-max T] "
-    "[--window T] [--tol V]";
+    "[--window T] [--tol V] [--box Ly,Lz]";
 
 std::vector<double> parse_list(const std::string& key, const std::string& v) {
   std::vector<double> out;
@@ -60,6 +60,7 @@ int pair(const Args& args) {
   std::vector<double> gaps = {2.9, 3.5, 4.0, 5.0, 6.0};
   double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
   int p = 6;
+  std::vector<double> box;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -76,6 +77,7 @@ int pair(const Args& args) {
     else if (a == "--t-max") t_max = parse_value(a, value());
     else if (a == "--window") window = parse_value(a, value());
     else if (a == "--tol") tol = parse_value(a, value());
+    else if (a == "--box") box = parse_list(a, value());
     else if (a.rfind("--", 0) == 0 || a == "-h") throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
     else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
     else throw Error("bics pair takes no positional arguments (got '" + a + "'); " + pair_usage);
@@ -85,6 +87,7 @@ int pair(const Args& args) {
   require(std::abs(dx0) < 0.3, "--dx0 must lie in (-0.3, 0.3) (R)");
   require(window > 0 && t_max > 2 * window, "--t-max must exceed twice --window");
   require(tol > 0, "--tol must be positive");
+  require(box.empty() || (box.size() == 2 && box[0] > 0 && box[1] > 0), "--box takes two positive lengths Ly,Lz, e.g. 18,36");
 
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0;
@@ -118,6 +121,7 @@ int pair(const Args& args) {
     std::ostringstream sc;
     sc.precision(12);
     sc << "[domain]\nwalls = \"two\"\ngap = " << W << "\n";
+    if (!box.empty()) sc << "lateral = \"periodic\"\nbox = [" << box[0] << ", " << box[1] << "]\n";
     for (int s : {-1, 1})
       sc << "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = " << Ca
          << "\naxis = [0.0, 0.0, 1.0]\ncenter = [" << s * dx0 << ", 0.0, " << s * 0.5 * dz0 * W << "]\n";
@@ -137,7 +141,9 @@ int pair(const Args& args) {
     std::vector<Point> orbit;
     auto record = [&]() {
       const std::vector<double> c = centroids();
-      orbit.push_back({sim.time(), 0.5 * (c[3] - c[0]), c[5] - c[2]});
+      double dz = c[5] - c[2];
+      if (!box.empty()) dz -= box[1] * std::round(dz / box[1]);
+      orbit.push_back({sim.time(), 0.5 * (c[3] - c[0]), dz});
     };
     record();
     const auto t0 = std::chrono::steady_clock::now();

@@ -90,6 +90,9 @@ add_test(NAME "cli:pair-short" COMMAND bash -c "rm -rf pair-short && $<TARGET_FI
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("cli:pair-short" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "W = 3 R: dZ0 = 3[.][0-9]+ R = 1[.]2[0-9]+ W, dX0 = [+]0[.]05[0-9]* R after 0[.]3 strain units [(]NOT stationary[)]")
+add_test(NAME "cli:pair-periodic-short" COMMAND bash -c "rm -rf pair-periodic-short && $<TARGET_FILE:bics> pair -o pair-periodic-short --gaps 3 --box 9,16 --t-max 0.3 --window 0.1 && grep -q '^3,3[.][0-9]*,1[.]2' pair-periodic-short/pair.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli:pair-periodic-short" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}")
 add_test(NAME "cli:pair-bad-gap" COMMAND bics pair --gaps 1.5)
 set_tests_properties("cli:pair-bad-gap" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "each gap must lie in")
