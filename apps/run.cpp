@@ -179,15 +179,17 @@ int run(const Args& args) {
   }
 
   sh::ShTransform tp(p);
-  auto local_rows = [&]() {
+  // with_stress: also the stresslets (membrane loads); the rows taken before a step only give positions
+  auto local_rows = [&](bool with_stress = true) {
     std::vector<CellRow> rows;
-    const std::vector<sh::ShVector> f = stresslets ? rm.model->loads(sim.shapes()) : std::vector<sh::ShVector>{};
+    const bool st = stresslets && with_stress;
+    const std::vector<sh::ShVector> f = st ? rm.model->loads(sim.shapes()) : std::vector<sh::ShVector>{};
     for (std::size_t i = 0; i < sim.shapes().size(); ++i) {
       const surface::Surface sf(tp, sim.shapes()[i]);
       const Eigen::Vector3d c = sf.centroid();
       const auto td = diagnostics::taylor_deformation(sf);
       Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-      if (stresslets) S = diagnostics::stresslet(sf, tp.synthesize(f[i]));
+      if (st) S = diagnostics::stresslet(sf, tp.synthesize(f[i]));
       rows.push_back({c.x(), c.y(), c.z(), td.D, td.angle, sim.drift()[i].volume_error, sim.drift()[i].area_error, S(0, 0),
                       S(0, 2)});
     }
@@ -253,7 +255,7 @@ int run(const Args& args) {
   while (sim.time() < t_end - 1e-12 * std::max(1.0, t_end)) {
     const double until = std::min({next_out, next_ck, next_sf, t_end});
     const bool lands = sim.time() + sim.next_dt() >= until - 1e-9 * sim.next_dt();
-    const std::vector<CellRow> before = lands ? local_rows() : std::vector<CellRow>{};
+    const std::vector<CellRow> before = lands ? local_rows(false) : std::vector<CellRow>{};
     {
       log::StageScope in_stepping(stepping);
       sim.step(until);
@@ -261,7 +263,7 @@ int run(const Args& args) {
     ++steps_here;
     log::StageScope in_output(output);
     if (sim.time() >= next_out - 1e-9 * sim.last_dt() || sim.time() >= t_end - 1e-12) {
-      write_row(local_rows(), before.empty() ? local_rows() : before, sim.last_dt());
+      write_row(local_rows(), before.empty() ? local_rows(false) : before, sim.last_dt());
       next_out += every;
       if (rank == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

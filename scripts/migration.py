@@ -12,8 +12,8 @@ unit (the capsule's start-up transient).
 import argparse
 import csv
 import os
-import subprocess
-import time
+
+from bics_study import run_scene, slope
 
 SCENE = """[domain]
 walls = "two"
@@ -38,34 +38,16 @@ MODELS = {
 }
 
 
-def slope(t, x):
-    n = len(t)
-    tm, xm = sum(t) / n, sum(x) / n
-    return sum((a - tm) * (b - xm) for a, b in zip(t, x)) / sum((a - tm) ** 2 for a in t)
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out/migration")
     ap.add_argument("--bics", default="build/release/bics")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     rows = []
     for model, (cell, numerics, t_skip, starts) in MODELS.items():
         for x0 in starts:
-            name = f"{model}-x{x0}"
-            scene = os.path.join(a.out, name + ".toml")
-            with open(scene, "w") as f:
-                f.write(SCENE.format(cell=cell, x0=x0, numerics=numerics))
-            t0 = time.time()
-            r = subprocess.run([a.bics, "run", scene, "-o", os.path.join(a.out, name), "--overwrite"], env=env,
-                               capture_output=True, text=True)
-            if r.returncode != 0:
-                raise SystemExit(f"bics run {scene} failed:\n{r.stderr}")
-            wall = time.time() - t0
-            with open(os.path.join(a.out, name, "diagnostics.csv")) as f:
-                d = list(csv.DictReader(f))
+            d, wall = run_scene(a.bics, a.out, f"{model}-x{x0}", SCENE.format(cell=cell, x0=x0, numerics=numerics))
             t = [float(r["t"]) for r in d if float(r["t"]) >= t_skip - 1e-9]
             x = [float(r["cell1_x"]) for r in d if float(r["t"]) >= t_skip - 1e-9]
             dv = max(abs(float(r["cell1_volume_error"])) for r in d)

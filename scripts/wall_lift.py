@@ -12,8 +12,8 @@ import argparse
 import csv
 import math
 import os
-import subprocess
-import time
+
+from bics_study import run_scene, slope
 
 CELL = """[[cell]]
 model = "capsule"
@@ -33,36 +33,24 @@ surfaces = false
 """
 
 
-def run(bics, out, name, text, env):
-    scene = os.path.join(out, name + ".toml")
-    with open(scene, "w") as f:
-        f.write(text)
-    t0 = time.time()
-    r = subprocess.run([bics, "run", scene, "-o", os.path.join(out, name), "--overwrite"], env=env, capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SystemExit(f"bics run {scene} failed:\n{r.stderr}")
-    with open(os.path.join(out, name, "diagnostics.csv")) as f:
-        rows = [q for q in csv.DictReader(f) if float(q["t"]) >= 2.0 - 1e-9]
-    return rows, time.time() - t0
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out/wall_lift")
     ap.add_argument("--bics", default="build/release/bics")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    free, _ = run(a.bics, a.out, "free", CELL.format(x0=0.0), env)
+    late = lambda rows: [q for q in rows if float(q["t"]) >= 2.0 - 1e-9]  # noqa: E731
+    free = late(run_scene(a.bics, a.out, "free", CELL.format(x0=0.0))[0])
     sxx = sum(float(q["cell1_Sxx"]) for q in free) / len(free)
     print(f"unbounded shear: S_xx = {sxx:.5f} (t = 2 ... 4)")
     out = []
     for h0 in (3.0, 4.0, 6.0, 8.0):
-        rows, sec = run(a.bics, a.out, f"h{h0:g}", '[domain]\nwalls = "one"\nwall = 0.0\n' + CELL.format(x0=h0), env)
+        rows, sec = run_scene(a.bics, a.out, f"h{h0:g}", '[domain]\nwalls = "one"\nwall = 0.0\n' + CELL.format(x0=h0))
+        rows = late(rows)
         t = [float(q["t"]) for q in rows]
         h = [float(q["cell1_x"]) for q in rows]
-        tm, hm = sum(t) / len(t), sum(h) / len(h)
-        v = sum((x - tm) * (y - hm) for x, y in zip(t, h)) / sum((x - tm) ** 2 for x in t)
+        hm = sum(h) / len(h)
+        v = slope(t, h)
         vt = -9.0 * sxx / (64.0 * math.pi * hm * hm)
         out.append({"h0": h0, "h_mean": hm, "v_measured": v, "v_theory": vt, "ratio": v / vt, "seconds": round(sec, 1)})
         print(f"h0 = {h0:g}: h {hm:.4f}, lift {v:.4e}, theory {vt:.4e}, ratio {v / vt:.3f} ({sec:.0f} s)", flush=True)

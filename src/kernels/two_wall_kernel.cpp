@@ -5,6 +5,7 @@
 #include "bics/kernels/two_wall.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
+#include "pair_sums.hpp"
 
 namespace bics::kernels {
 
@@ -32,11 +33,7 @@ WallScalars TwoWallKernel::smooth_scalars(double rho, double xt, double xs, bool
   if (std::abs(xt) > 0.5 * W_ || std::abs(xs) >= 0.5 * W_)
     throw Error("two-wall kernel: a point lies outside the gap |x| < W/2 = " + std::to_string(0.5 * W_) +
                 "; keep every cell between the walls");
-  if (table_) return table_->smooth(rho, xt, xs, derivatives);
-  WallScalars s = exact_->correction(rho, xt, xs);
-  s -= blake_image_scalars(rho, xt, xs, -0.5 * W_, 1, derivatives);
-  s -= blake_image_scalars(rho, xt, xs, 0.5 * W_, -1, derivatives);
-  return s;
+  return table_ ? table_->smooth(rho, xt, xs, derivatives) : exact_->remainder(rho, xt, xs);
 }
 
 Eigen::Matrix3d TwoWallKernel::tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, bool regular) const {
@@ -67,68 +64,50 @@ const char* event_name(bool exact) { return exact ? "KernelTwoWallExact" : "Kern
 
 void TwoWallKernel::stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s)
-      u.row(t) += (tensor(x.row(t).transpose(), y.row(s).transpose(), false) * q.row(s).transpose()).transpose();
+  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return tensor(a, b, false); });
 }
 void TwoWallKernel::regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s)
-      u.row(t) += (tensor(x.row(t).transpose(), y.row(s).transpose(), true) * q.row(s).transpose()).transpose();
+  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return tensor(a, b, true); });
 }
 void TwoWallKernel::stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s) {
-      const auto T = stress(y.row(s).transpose(), x.row(t).transpose(), false);
-      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * T[i] * n.row(s).transpose();
-    }
+  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return stress(ys, xt, false); });
 }
 void TwoWallKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s) {
-      const auto T = stress(y.row(s).transpose(), x.row(t).transpose(), true);
-      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * T[i] * n.row(s).transpose();
-    }
+  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return stress(ys, xt, true); });
 }
 
 void TwoWallKernel::image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event("KernelTwoWallImages"));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s) {
-      const Eigen::Vector3d xt = x.row(t).transpose(), ys = y.row(s).transpose();
-      u.row(t) += ((blake_tensor(xt, ys, -0.5 * W_, 1, true) + blake_tensor(xt, ys, 0.5 * W_, -1, true)) * q.row(s).transpose())
-                      .transpose();
-    }
+  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return Eigen::Matrix3d(blake_tensor(a, b, -0.5 * W_, 1, true) + blake_tensor(a, b, 0.5 * W_, -1, true));
+  });
 }
 void TwoWallKernel::image_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
   log::Scope scope(log::event("KernelTwoWallImages"));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s) {
-      const Eigen::Vector3d xt = x.row(t).transpose(), ys = y.row(s).transpose();
-      const auto A = blake_stress(ys, xt, -0.5 * W_, 1, true), B = blake_stress(ys, xt, 0.5 * W_, -1, true);
-      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * (A[i] + B[i]) * n.row(s).transpose();
-    }
+  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) {
+    auto A = blake_stress(ys, xt, -0.5 * W_, 1, true);
+    const auto B = blake_stress(ys, xt, 0.5 * W_, -1, true);
+    for (int i = 0; i < 3; ++i) A[i] += B[i];
+    return A;
+  });
 }
 void TwoWallKernel::smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s) {
-      const Eigen::Vector2d rho(x(t, 1) - y(s, 1), x(t, 2) - y(s, 2));
-      u.row(t) += (assemble_tensor(smooth_scalars(rho.norm(), x(t, 0), y(s, 0), false), rho) * q.row(s).transpose()).transpose();
-    }
+  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const Eigen::Vector2d rho(a[1] - b[1], a[2] - b[2]);
+    return assemble_tensor(smooth_scalars(rho.norm(), a[0], b[0], false), rho);
+  });
 }
 void TwoWallKernel::smooth_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s) {
-      // stress at the source y of a force at the target x
-      const Eigen::Vector2d rho(y(s, 1) - x(t, 1), y(s, 2) - x(t, 2));
-      const auto T = assemble_stress(smooth_scalars(rho.norm(), y(s, 0), x(t, 0), true), rho);
-      for (int i = 0; i < 3; ++i) u(t, i) += m.row(s) * T[i] * n.row(s).transpose();
-    }
+  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) {
+    // stress at the source y of a force at the target x
+    const Eigen::Vector2d rho(ys[1] - xt[1], ys[2] - xt[2]);
+    return assemble_stress(smooth_scalars(rho.norm(), ys[0], xt[0], true), rho);
+  });
 }
 
 }  // namespace bics::kernels

@@ -6,6 +6,7 @@
 #include "bics/kernels/blake.hpp"
 #include "bics/kernels/two_wall.hpp"
 #include "bics/util/log.hpp"
+#include "pair_sums.hpp"
 #include "bics/util/error.hpp"
 
 namespace bics::kernels {
@@ -98,13 +99,6 @@ Eigen::Vector3d PeriodicTwoWallKernel::lattice_shift(const Eigen::Vector3d& d) c
 }
 
 namespace {
-template <class F>
-void pair_sum(const Points& x, const Points& y, const Points& q, Points& u, F&& tensor) {
-  log::Scope scope(log::event("KernelTwoWallPeriodic"));
-  for (Eigen::Index t = 0; t < x.rows(); ++t)
-    for (Eigen::Index s = 0; s < y.rows(); ++s)
-      u.row(t) += (tensor(Eigen::Vector3d(x.row(t).transpose()), Eigen::Vector3d(y.row(s).transpose())) * q.row(s).transpose()).transpose();
-}
 [[noreturn]] void no_double_layer() {
   throw Error("the periodic two-wall kernel has no double layer yet: in a periodic box every cell must be deformable "
               "with viscosity_ratio = 1");
@@ -112,17 +106,20 @@ void pair_sum(const Points& x, const Points& y, const Points& q, Points& u, F&& 
 }  // namespace
 
 void PeriodicTwoWallKernel::stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
-  pair_sum(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, false); });
+  log::Scope scope(log::event("KernelTwoWallPeriodic"));
+  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, false); });
 }
 void PeriodicTwoWallKernel::regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
-  pair_sum(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, true); });
+  log::Scope scope(log::event("KernelTwoWallPeriodic"));
+  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, true); });
 }
 void PeriodicTwoWallKernel::image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   base_.image_stokeslet(x, y, q, u);
 }
 void PeriodicTwoWallKernel::smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
+  log::Scope scope(log::event("KernelTwoWallPeriodic"));
   const double h = 0.5 * base_.gap();
-  pair_sum(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     return Eigen::Matrix3d(per_.tensor(a, b, true) - blake_tensor(a, b, -h, 1, true) - blake_tensor(a, b, h, -1, true));
   });
 }

@@ -240,19 +240,22 @@ WallScalars TwoWallTable::interpolate(const std::vector<double>& table, int r_lo
   return flip ? reflected(s) : s;
 }
 
+namespace {
+// G(x, y) = G(y, x)^T in scalar form: under the swap rho -> -rho and G_a0 <-> G_0a. Values only.
+WallScalars transposed(WallScalars t) {
+  std::swap(t.g[1], t.g[2]);
+  t.g[1] = -t.g[1];
+  t.g[2] = -t.g[2];
+  return t;
+}
+}  // namespace
+
 WallScalars TwoWallTable::correction(double rho, double xt, double xs, bool derivatives) const {
   const double H = W_;
-  if (!derivatives && std::abs(xt) > std::abs(xs)) {
-    // G(x, y) = G(y, x)^T: evaluate with the point nearer a wall as the source, where the
-    // tabulated remainder and its interpolation error vanish with the distance to that wall, so
-    // that G keeps its relative accuracy where it is small. Under the swap rho -> -rho, and
-    // G_a0 <-> G_0a.
-    WallScalars t = correction(rho, xs, xt, false);
-    std::swap(t.g[1], t.g[2]);
-    t.g[1] = -t.g[1];
-    t.g[2] = -t.g[2];
-    return t;
-  }
+  // by symmetry, evaluate with the point nearer a wall as the source, where the tabulated
+  // remainder and its interpolation error vanish with the distance to that wall, so that G keeps
+  // its relative accuracy where it is small
+  if (!derivatives && std::abs(xt) > std::abs(xs)) return transposed(correction(rho, xs, xt, false));
   if (rho >= rho_far_) {
     WallScalars s = hele_shaw(rho, xt + 0.5 * H, xs + 0.5 * H, H);
     s -= stokeslet_scalars(rho, xt, xs);
@@ -272,13 +275,7 @@ WallScalars TwoWallTable::correction(double rho, double xt, double xs, bool deri
 
 WallScalars TwoWallTable::smooth(double rho, double xt, double xs, bool derivatives) const {
   const double H = W_;
-  if (!derivatives && std::abs(xt) > std::abs(xs)) {  // as in correction()
-    WallScalars t = smooth(rho, xs, xt, false);
-    std::swap(t.g[1], t.g[2]);
-    t.g[1] = -t.g[1];
-    t.g[2] = -t.g[2];
-    return t;
-  }
+  if (!derivatives && std::abs(xt) > std::abs(xs)) return transposed(smooth(rho, xs, xt, false));  // as in correction()
   if (rho < rho_mid_) return remainder(rho, xt, xs, derivatives);
   WallScalars s = hele_shaw(rho, xt + 0.5 * H, xs + 0.5 * H, H);
   if (rho < rho_far_) s += interpolate(far_, r0_far_, nr_, rho, xt, xs, derivatives);

@@ -4,17 +4,12 @@
 #include <random>
 
 #include "bics/kernels/blake.hpp"
+#include "support/stokeslet.hpp"
 #include "bics/sh/transform.hpp"
 
 using namespace bics;
 using kernels::blake_tensor;
 
-namespace {
-Eigen::Matrix3d S(const Eigen::Vector3d& r) {
-  const double d = r.norm();
-  return Eigen::Matrix3d::Identity() / d + r * r.transpose() / (d * d * d);
-}
-}  // namespace
 
 TEST_CASE("Blake: zero on the wall, symmetric, divergence-free, free space far from the wall", "[kernels]") {
   std::mt19937 gen(1);
@@ -42,7 +37,7 @@ TEST_CASE("Blake: zero on the wall, symmetric, divergence-free, free space far f
   }
   // a wall 1e4 away: G -> S
   const Eigen::Vector3d x(1e4 + 0.5, 0.2, -0.1), y(1e4, 0.0, 0.3);
-  CHECK((blake_tensor(x, y, 0.0, 1, false) - S(x - y)).cwiseAbs().maxCoeff() < 1e-3);
+  CHECK((blake_tensor(x, y, 0.0, 1, false) - test::stokeslet(x - y)).cwiseAbs().maxCoeff() < 1e-3);
 }
 
 TEST_CASE("Blake: regular part at the source is -3/(4h) along the wall and -3/(2h) normal to it", "[kernels]") {

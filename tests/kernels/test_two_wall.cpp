@@ -8,16 +8,13 @@
 #include <random>
 
 #include "bics/kernels/blake.hpp"
+#include "support/stokeslet.hpp"
 #include "bics/kernels/two_wall.hpp"
 
 using namespace bics;
 using kernels::TwoWallKernel;
 
 namespace {
-Eigen::Matrix3d S(const Eigen::Vector3d& r) {
-  const double d = r.norm();
-  return Eigen::Matrix3d::Identity() / d + r * r.transpose() / (d * d * d);
-}
 double max_abs(const std::array<Eigen::Matrix3d, 3>& T) {
   double m = 0;
   for (const auto& t : T) m = std::max(m, t.cwiseAbs().maxCoeff());
@@ -138,7 +135,7 @@ TEST_CASE("Two walls: Blake's kernel when the other wall is far, free space when
   const double W = 1e4;
   const TwoWallKernel G(W);
   const Eigen::Vector3d y(0.2, 0.0, 0.0), x(-0.3, 0.4, 0.5);
-  CHECK((G.tensor(x, y, false) - S(x - y)).cwiseAbs().maxCoeff() < 1e-3);
+  CHECK((G.tensor(x, y, false) - test::stokeslet(x - y)).cwiseAbs().maxCoeff() < 1e-3);
 }
 
 TEST_CASE("Two walls: Faxen's first-order coefficients from the mid-plane regular part", "[kernels][walls]") {

@@ -18,7 +18,6 @@ class SurfaceWriter {
                 const std::string& time_unit);
   /// Appends a frame and rewrites run.xmf.
   void write(double time, int step, const std::vector<sh::ShVector>& shapes);
-  std::size_t frames() const { return frames_.size(); }
 
  private:
   void write_xmf() const;

@@ -173,7 +173,6 @@ class PeriodicTwoWallKernel : public Kernel {
   void smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
   double wall_distance(const Eigen::Vector3d& x) const override { return base_.wall_distance(x); }
   Eigen::Vector3d lattice_shift(const Eigen::Vector3d& d) const override;
-  const PeriodicTwoWall& periodic() const { return per_; }
 
  private:
   TwoWallKernel base_;
