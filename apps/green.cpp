@@ -110,9 +110,10 @@ int green(const Args& args) {
       k = std::make_unique<kernels::TwoWallKernel>(gap, o);
     }
     if (box_y > 0) {
-      require(!stress, "--stress: the periodic stress kernel is not implemented yet");
       require(evaluator == "fast", "--periodic uses the tabulated kernel; drop --exact");
-      G = kernels::PeriodicTwoWall(*k, box_y, box_z).tensor(target, source, regular);
+      const kernels::PeriodicTwoWall per(*k, box_y, box_z);
+      G = per.tensor(target, source, regular);
+      if (stress) T = per.stress(source, target, regular);
     } else {
       G = k->tensor(target, source, regular);
       if (stress) T = k->stress(source, target, regular);

@@ -1,9 +1,11 @@
-// bics pair [-o DIR] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] [--p P] [--dt DT]
-//           [--t-max T] [--window T] [--tol V] [--box Ly,Lz]
+// bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA]
+//           [--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]
 //
 // The pair-interaction study between two walls (issue: blood-crystal physics). For each gap W two
-// capsules (reduced volume 0.98, neo-Hookean, capillary number CA in G_s units) start on the
-// mid-plane at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in a laterally unbounded
+// cells start on the mid-plane: capsules (reduced volume 0.98, neo-Hookean, capillary number CA in
+// G_s units, axis along the flow), RBCs (reduced volume 0.64, the same law with the reduced bending
+// modulus KB, lying flat: axis normal to the walls) or rigid spheres (the control: no migration,
+// no membrane); they start at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in a laterally unbounded
 // gap or a periodic box Ly x Lz (then dZ is the minimum image), and are advanced until the separation is stationary: the least-squares slope of dZ(t) over
 // the last WINDOW strain units below TOL (in R per strain unit), or until T_MAX (then reported as
 // not stationary). Writes DIR/pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, sign of dX0, strain units, wall
@@ -29,8 +31,8 @@ namespace fs = std::filesystem;
 
 namespace {
 const char* pair_usage =
-    "usage: bics pair [-o DIR] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] [--p P] [--dt DT] [--t-max T] "
-    "[--window T] [--tol V] [--box Ly,Lz]";
+    "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
+    "[--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]";
 
 std::vector<double> parse_list(const std::string& key, const std::string& v) {
   std::vector<double> out;
@@ -50,6 +52,9 @@ std::vector<double> parse_list(const std::string& key, const std::string& v) {
 }
 double parse_value(const std::string& key, const std::string& v) { return parse_list(key, v).at(0); }
 
+// reduced bending modulus kappa_b/(G_s R^2) of an RBC: 2e-19 J, G_s = 5.3 uN/m, R = 4 um
+constexpr double kRbcBending = 2.4e-3;
+
 struct Point {
   double t, dX, dZ;
 };
@@ -58,7 +63,9 @@ struct Point {
 int pair(const Args& args) {
   std::string out_dir = "out/pair";
   std::vector<double> gaps = {2.9, 3.5, 4.0, 5.0, 6.0};
-  double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
+  std::string model = "capsule", integrator = "rk4";
+  double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, bending = -1.0, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
+  bool ca_given = false;
   int p = 6;
   std::vector<double> box;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -71,8 +78,11 @@ int pair(const Args& args) {
     else if (a == "--gaps") gaps = parse_list(a, value());
     else if (a == "--dz0") dz0 = parse_value(a, value());
     else if (a == "--dx0") dx0 = parse_value(a, value());
-    else if (a == "--ca") Ca = parse_value(a, value());
+    else if (a == "--model") model = value();
+    else if (a == "--ca") Ca = parse_value(a, value()), ca_given = true;
+    else if (a == "--bending") bending = parse_value(a, value());
     else if (a == "--p") p = int(parse_value(a, value()));
+    else if (a == "--integrator") integrator = value();
     else if (a == "--dt") dt = parse_value(a, value());
     else if (a == "--t-max") t_max = parse_value(a, value());
     else if (a == "--window") window = parse_value(a, value());
@@ -82,6 +92,12 @@ int pair(const Args& args) {
     else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
     else throw Error("bics pair takes no positional arguments (got '" + a + "'); " + pair_usage);
   }
+  require(model == "capsule" || model == "rbc" || model == "rigid",
+          "--model must be capsule, rbc or rigid (got '" + model + "')");
+  require(integrator == "rk4" || integrator == "heun", "--integrator must be rk4 or heun (got '" + integrator + "')");
+  require(model != "rigid" || (!ca_given && bending < 0), "--ca and --bending do not apply to rigid spheres; remove them");
+  require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
+  if (bending < 0) bending = model == "rbc" ? kRbcBending : 0.0;
   for (double W : gaps) require(W >= 2.5 && W <= 100, "--gaps: each gap must lie in [2.5, 100] (R); a capsule spans 1.8R");
   require(dz0 > 0.5 && dz0 < 10, "--dz0 (the initial dZ in units of W) must lie in (0.5, 10)");
   require(std::abs(dx0) < 0.3, "--dx0 must lie in (-0.3, 0.3) (R)");
@@ -122,10 +138,14 @@ int pair(const Args& args) {
     sc.precision(12);
     sc << "[domain]\nwalls = \"two\"\ngap = " << W << "\n";
     if (!box.empty()) sc << "lateral = \"periodic\"\nbox = [" << box[0] << ", " << box[1] << "]\n";
-    for (int s : {-1, 1})
-      sc << "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = " << Ca
-         << "\naxis = [0.0, 0.0, 1.0]\ncenter = [" << s * dx0 << ", 0.0, " << s * 0.5 * dz0 * W << "]\n";
-    sc << "[numerics]\np = " << p << "\nupsample = 2\ndt = " << dt << "\nt_end = " << t_max << "\n";
+    for (int s : {-1, 1}) {
+      sc << "[[cell]]\nmodel = \"" << model << "\"\n";
+      if (model == "capsule") sc << "reduced_volume = 0.98\n";
+      if (model != "rigid") sc << "law = \"neo-hookean\"\nCa = " << Ca << "\nbending = " << bending << "\n";
+      sc << "axis = " << (model == "rbc" ? "[1.0, 0.0, 0.0]" : "[0.0, 0.0, 1.0]") << "\ncenter = [" << s * dx0 << ", 0.0, "
+         << s * 0.5 * dz0 * W << "]\n";
+    }
+    sc << "[numerics]\np = " << p << "\nupsample = 2\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\nt_end = " << t_max << "\n";
     const scene::Scene s = scene::parse_scene(sc.str(), "pair W = " + std::to_string(W));
     scene::RunModel m = scene::build(s, comm);
     solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s));

@@ -82,6 +82,10 @@ set_tests_properties("cli:green-two-walls-regular" PROPERTIES ENVIRONMENT "${BIC
 add_test(NAME "cli:green-two-walls-outside" COMMAND bics green --walls two --gap 2 --source 0,0,0 --target 1.2,0,0)
 set_tests_properties("cli:green-two-walls-outside" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "must lie between the walls")
+# the periodic stress kernel through bics green (its values are tested in tests/kernels)
+add_test(NAME "cli:green-periodic-stress" COMMAND bics green --walls two --gap 3 --source 0.2,0.5,-1 --target -0.3,0,1 --periodic 9,16 --stress)
+set_tests_properties("cli:green-periodic-stress" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "stress kernel")
 add_test(NAME "cli:accuracy-green" COMMAND bics accuracy green --csv --pairs 10 --tolmin 1e-6)
 set_tests_properties("cli:accuracy-green" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "two-wall-fast,ns-per-tensor,(1e-06|9[.]9+[0-9]*e-07),")
@@ -96,3 +100,14 @@ set_tests_properties("cli:pair-periodic-short" PROPERTIES ENVIRONMENT "${BICS_TE
 add_test(NAME "cli:pair-bad-gap" COMMAND bics pair --gaps 1.5)
 set_tests_properties("cli:pair-bad-gap" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "each gap must lie in")
+# the rigid control (completed double layer, GMRES) at low resolution, and a refused option
+add_test(NAME "cli:pair-rigid-short" COMMAND bash -c "rm -rf pair-rigid-short && $<TARGET_FILE:bics> pair -o pair-rigid-short --model rigid --p 4 --gaps 3 --integrator heun --dt 0.1 --t-max 0.3 --window 0.1 && grep -q '^3,3[.][0-9]*,1[.]2' pair-rigid-short/pair.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli:pair-rigid-short" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "W = 3 R: dZ0 = 3[.][0-9]+ R")
+add_test(NAME "cli:pair-rigid-no-ca" COMMAND bics pair --model rigid --ca 0.1)
+set_tests_properties("cli:pair-rigid-no-ca" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "do not apply to rigid spheres")
+add_test(NAME "cli:pair-bad-model" COMMAND bics pair --model blob)
+set_tests_properties("cli:pair-bad-model" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "--model must be capsule, rbc or rigid")

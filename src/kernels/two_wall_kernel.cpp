@@ -94,20 +94,24 @@ void TwoWallKernel::image_stresslet(const Points& x, const Points& y, const Poin
     return A;
   });
 }
+Eigen::Matrix3d TwoWallKernel::smooth_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y) const {
+  const Eigen::Vector2d rho(x[1] - y[1], x[2] - y[2]);
+  return assemble_tensor(smooth_scalars(rho.norm(), x[0], y[0], false), rho);
+}
+
 void TwoWallKernel::smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    const Eigen::Vector2d rho(a[1] - b[1], a[2] - b[2]);
-    return assemble_tensor(smooth_scalars(rho.norm(), a[0], b[0], false), rho);
-  });
+  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return smooth_tensor(a, b); });
 }
+std::array<Eigen::Matrix3d, 3> TwoWallKernel::smooth_stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x) const {
+  const Eigen::Vector2d rho(y[1] - x[1], y[2] - x[2]);
+  return assemble_stress(smooth_scalars(rho.norm(), y[0], x[0], true), rho);
+}
+
 void TwoWallKernel::smooth_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) {
-    // stress at the source y of a force at the target x
-    const Eigen::Vector2d rho(ys[1] - xt[1], ys[2] - xt[2]);
-    return assemble_stress(smooth_scalars(rho.norm(), ys[0], xt[0], true), rho);
-  });
+  // stress at the source y of a force at the target x
+  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return smooth_stress(ys, xt); });
 }
 
 }  // namespace bics::kernels

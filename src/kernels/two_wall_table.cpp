@@ -10,12 +10,12 @@
 #include "bics/sh/grid.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
+#include "lagrange.hpp"
 #include "liron_mochon.hpp"
 
 namespace bics::kernels {
 
 namespace {
-constexpr int kMaxSten = 10;
 constexpr double kFormat = 3.0;
 // parity of the seven scalars in signed rho (g0..g4, p0, p1)
 constexpr double kParity[7] = {1.0, -1.0, -1.0, 1.0, 1.0, 1.0, -1.0};
@@ -32,26 +32,32 @@ Resolution resolution(double tol) {
   return {64, 9};
 }
 
-// Lagrange weights and their derivatives for the stencil start..start+5 on a uniform grid
-// (unit spacing, point t measured in grid units from node 0).
-void lagrange(double t, int start, int sten, double* w, double* dw) {
-  double x[kMaxSten];
-  for (int i = 0; i < sten; ++i) x[i] = t - (start + i);
-  for (int i = 0; i < sten; ++i) {
-    double num = 1.0, den = 1.0, dnum = 0.0;
-    for (int j = 0; j < sten; ++j) {
-      if (j == i) continue;
-      den *= double(i - j);
-      dnum = dnum * x[j] + num;
-      num *= x[j];
+// The tensor-product contraction of an N x N x N stencil of the seven scalars with the weights in
+// x_s (ws), x_t (wt, dwt) and rho (wr, dwr): values v and, with D, their rho- and x_t-derivatives.
+// Sizes known at compile time let the compiler unroll and vectorize over the seven scalars.
+template <int N, bool D>
+void contract(const double* origin, std::size_t sstride, std::size_t tstride, const double* wr, const double* dwr,
+              const double* wt, const double* dwt, const double* ws, double* v, double* vr, double* vt) {
+  for (int a = 0; a < N; ++a) {
+    double va[7] = {0}, var[7] = {0}, vat[7] = {0};
+    for (int b = 0; b < N; ++b) {
+      const double* base = origin + a * sstride + b * tstride;
+      double vb[7] = {0}, vbr[7] = {0};
+      for (int c = 0; c < N; ++c)
+        for (int m = 0; m < 7; ++m) {
+          vb[m] += wr[c] * base[c * 7 + m];
+          if constexpr (D) vbr[m] += dwr[c] * base[c * 7 + m];
+        }
+      for (int m = 0; m < 7; ++m) {
+        va[m] += wt[b] * vb[m];
+        if constexpr (D) var[m] += wt[b] * vbr[m], vat[m] += dwt[b] * vb[m];
+      }
     }
-    w[i] = num / den;
-    dw[i] = dnum / den;
+    for (int m = 0; m < 7; ++m) {
+      v[m] += ws[a] * va[m];
+      if constexpr (D) vr[m] += ws[a] * var[m], vt[m] += ws[a] * vat[m];
+    }
   }
-}
-int stencil_start(double t, int n, int sten) {
-  const int s = int(std::floor(t)) - (sten - 1) / 2;
-  return std::clamp(s, 0, n - sten);
 }
 }  // namespace
 
@@ -209,26 +215,13 @@ WallScalars TwoWallTable::interpolate(const std::vector<double>& table, int r_lo
   lagrange(tt, t0, n, wt, dwt);
   lagrange(ts, s0, n, ws, dws);
   double v[7] = {0}, vr[7] = {0}, vt[7] = {0};
-  for (int a = 0; a < n; ++a) {
-    double va[7] = {0}, var[7] = {0}, vat[7] = {0};
-    for (int b = 0; b < n; ++b) {
-      const double* base = table.data() + ((std::size_t(s0 + a) * nt_ + (t0 + b)) * nrt + r0) * 7;
-      double vb[7] = {0}, vbr[7] = {0};
-      for (int c = 0; c < n; ++c)
-        for (int m = 0; m < 7; ++m) {
-          vb[m] += wr[c] * base[c * 7 + m];
-          if (derivatives) vbr[m] += dwr[c] * base[c * 7 + m];
-        }
-      for (int m = 0; m < 7; ++m) {
-        va[m] += wt[b] * vb[m];
-        if (derivatives) var[m] += wt[b] * vbr[m], vat[m] += dwt[b] * vb[m];
-      }
-    }
-    for (int m = 0; m < 7; ++m) {
-      v[m] += ws[a] * va[m];
-      if (derivatives) vr[m] += ws[a] * var[m], vt[m] += ws[a] * vat[m];
-    }
-  }
+  const double* origin = table.data() + ((std::size_t(s0) * nt_ + t0) * nrt + r0) * 7;
+  const std::size_t sstride = std::size_t(nt_) * nrt * 7, tstride = std::size_t(nrt) * 7;
+  if (n == 8 && derivatives) contract<8, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 8) contract<8, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 10 && derivatives) contract<10, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 10) contract<10, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else throw Error("two-wall table: no interpolation stencil of " + std::to_string(n) + " nodes");
   WallScalars s;
   for (int i = 0; i < 5; ++i) {
     s.g[i] = v[i];
@@ -271,6 +264,11 @@ WallScalars TwoWallTable::correction(double rho, double xt, double xs, bool deri
   s += blake_image_scalars(rho, xt, xs, -0.5 * H, 1, derivatives);
   s += blake_image_scalars(rho, xt, xs, 0.5 * H, -1, derivatives);
   return s;
+}
+
+WallScalars TwoWallTable::beyond_hele_shaw(double rho, double xt, double xs, bool derivatives) const {
+  if (rho >= rho_far_) return WallScalars{};
+  return interpolate(far_, r0_far_, nr_, rho, xt, xs, derivatives);
 }
 
 WallScalars TwoWallTable::smooth(double rho, double xt, double xs, bool derivatives) const {

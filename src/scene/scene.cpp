@@ -160,9 +160,10 @@ const toml::table& sub_table(const toml::table& root, const std::string& name, c
 }
 
 // [placement]: count copies of the one [[cell]] given, centers at random (seed) on the plane x =
-// plane, in a square of the (y, z) plane whose side gives the requested 2D area fraction
-// count pi R^2/side^2 (R = 1), by random sequential addition with a clearance of 0.1 between the
-// cells' bounding spheres.
+// plane, by random sequential addition with a clearance of 0.1 between the cells' bounding
+// spheres: in a laterally unbounded domain within a square of the (y, z) plane whose side gives the
+// requested 2D area fraction count pi R^2/side^2 (R = 1); in a periodic box within the box, whose
+// size sets the area fraction (distances by the minimum image).
 void place_randomly(const toml::table& root, const std::string& name, Scene& s) {
   if (!root.contains("placement")) return;
   const Reader pl(sub_table(root, "placement", name), name, "[placement]", {"count", "seed", "area_fraction", "plane"},
@@ -172,8 +173,20 @@ void place_randomly(const toml::table& root, const std::string& name, Scene& s) 
                     std::to_string(s.cells.size()));
   const int count = pl.integer("count", 2, 1, 10000);
   const int seed = pl.integer("seed", 1, 0, 2147483647);
-  if (!pl.has("area_fraction")) pl.fail("area_fraction", "random placement needs the 2D area fraction, e.g. area_fraction = 0.1");
-  const double phi = pl.number("area_fraction", 0.1, 0.0, 0.5, true);
+  const bool periodic = s.lateral == "periodic";
+  double phi = 0.0, Ly = 0.0, Lz = 0.0;
+  if (periodic) {
+    Ly = s.box_y, Lz = s.box_z;
+    phi = count * M_PI / (Ly * Lz);
+    if (pl.has("area_fraction") && std::abs(pl.number("area_fraction", phi, 0.0, 1.0, true) - phi) > 0.01 * phi)
+      pl.fail("area_fraction", "in a periodic box the area fraction is count pi R^2/(L_y L_z) = " + fmt(phi) +
+                                   "; remove area_fraction or change count or [domain] box");
+  } else {
+    if (!pl.has("area_fraction"))
+      pl.fail("area_fraction", "random placement needs the 2D area fraction, e.g. area_fraction = 0.1");
+    phi = pl.number("area_fraction", 0.1, 0.0, 0.5, true);
+    Ly = Lz = std::sqrt(count * M_PI / phi);
+  }
   const double plane = pl.number("plane", 0.0, -1e6, 1e6) / (s.units.system == "physical" ? s.units.radius_um : 1.0);
   CellConfig tpl = s.cells[0];
   // the template's bounding sphere about its center
@@ -182,17 +195,22 @@ void place_randomly(const toml::table& root, const std::string& name, Scene& s) 
   const sh::GridVector g = tr.synthesize(initial_shape(tpl, s.numerics.p));
   double rb = 0;
   for (Eigen::Index j = 0; j < g[0].size(); ++j) rb = std::max(rb, Eigen::Vector3d(g[0](j), g[1](j), g[2](j)).norm());
-  const double side = std::sqrt(count * M_PI / phi), dmin = 2.0 * rb + 0.1;
+  const double dmin = 2.0 * rb + 0.1;
   std::mt19937_64 gen{static_cast<std::uint64_t>(seed)};
-  std::uniform_real_distribution<double> U(-0.5 * side, 0.5 * side);
+  std::uniform_real_distribution<double> Uy(-0.5 * Ly, 0.5 * Ly), Uz(-0.5 * Lz, 0.5 * Lz);
+  auto distance = [&](Eigen::Vector2d d) {
+    if (periodic) d -= Eigen::Vector2d(Ly * std::round(d[0] / Ly), Lz * std::round(d[1] / Lz));
+    return d.norm();
+  };
   std::vector<Eigen::Vector2d> centers;
   for (long tries = 0; int(centers.size()) < count; ++tries) {
     if (tries > 200000L * count)
-      pl.fail("area_fraction", "could not place " + std::to_string(count) + " cells without overlap at area fraction " + fmt(phi) +
-                                   "; lower area_fraction or count");
-    const Eigen::Vector2d c(U(gen), U(gen));
+      pl.fail(periodic ? "count" : "area_fraction",
+              "could not place " + std::to_string(count) + " cells without overlap at area fraction " + fmt(phi) +
+                  (periodic ? "; lower count or enlarge [domain] box" : "; lower area_fraction or count"));
+    const Eigen::Vector2d c(Uy(gen), Uz(gen));
     bool ok = true;
-    for (const auto& o : centers) ok = ok && (o - c).norm() >= dmin;
+    for (const auto& o : centers) ok = ok && distance(o - c) >= dmin;
     if (ok) centers.push_back(c);
   }
   s.cells.clear();
@@ -202,7 +220,7 @@ void place_randomly(const toml::table& root, const std::string& name, Scene& s) 
     s.cells.push_back(cc);
   }
   s.placement = "random: " + std::to_string(count) + " cells, seed " + std::to_string(seed) + ", area fraction " + fmt(phi) +
-                " (a square of side " + fmt(side) + " in y, z at x = " + fmt(plane) + ")";
+                (periodic ? " (in the periodic box" : " (a square of side " + fmt(Ly)) + " in y, z at x = " + fmt(plane) + ")";
 }
 
 void validate_geometry(const Scene& s) {
@@ -229,15 +247,22 @@ void validate_geometry(const Scene& s) {
       throw Error(where(i) + ": the cell (extent " + fmt(b.sizes().y()) + " x " + fmt(b.sizes().z()) +
                   " in y, z) does not fit in the periodic box " + fmt(s.box_y) + " x " + fmt(s.box_z) + "; enlarge [domain] box");
   }
-  // overlaps: a grid point of one cell inside another (closest point with negative distance)
+  // overlaps: a grid point of one cell inside another (closest point with negative distance); in a
+  // periodic box cell i is first moved by the lattice vector that brings it nearest to cell j
   for (std::size_t i = 0; i < shapes.size(); ++i)
     for (std::size_t j = 0; j < shapes.size(); ++j) {
-      if (i == j || !boxes[i].intersects(boxes[j])) continue;
+      Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+      if (s.lateral == "periodic") {
+        const Eigen::Vector3d d = s.cells[i].center - s.cells[j].center;
+        shift = {0.0, s.box_y * std::round(d.y() / s.box_y), s.box_z * std::round(d.z() / s.box_z)};
+      }
+      const Eigen::AlignedBox3d bi(boxes[i].min() - shift, boxes[i].max() - shift);
+      if (i == j || !bi.intersects(boxes[j])) continue;
       const surface::Surface si(tr, shapes[i]);
       const sh::ShVector xr = surface::rotate_for_closest_point(shapes[j]);
       const surface::Surface sj(tr, shapes[j]);
       for (Eigen::Index k = 0; k < si.position()[0].size(); ++k) {
-        const Eigen::Vector3d t(si.position()[0](k), si.position()[1](k), si.position()[2](k));
+        const Eigen::Vector3d t = Eigen::Vector3d(si.position()[0](k), si.position()[1](k), si.position()[2](k)) - shift;
         if (!boxes[j].contains(t)) continue;
         Eigen::Index nearest = 0;
         double best = 1e300;
@@ -249,7 +274,8 @@ void validate_geometry(const Scene& s) {
         const surface::ClosestPoint cp = surface::closest_point(shapes[j], t, tr.grid().theta(a), tr.grid().phi(b), &xr);
         if (cp.distance < 0)
           throw Error(where(i) + ": the cell overlaps cell " + std::to_string(j + 1) + " (line " +
-                      std::to_string(s.cells[j].line) + "); move the centers further apart");
+                      std::to_string(s.cells[j].line) + ")" + (shift.squaredNorm() > 0 ? " across the periodic box boundary" : "") +
+                      "; move the centers further apart");
       }
     }
 }
@@ -446,10 +472,6 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       dom.fail("lateral", "periodic boxes are implemented between two walls only; set walls = \"two\" or lateral = \"unbounded\"");
     if (s.numerics.kernel == "exact")
       num.fail("kernel", "a periodic box needs the tabulated kernel; remove kernel = \"exact\"");
-    for (const auto& c : s.cells)
-      if (c.model == "rigid" || c.viscosity_ratio != 1.0)
-        dom.fail("lateral", "in a periodic box every cell must be deformable with viscosity_ratio = 1 (the periodic double "
-                            "layer is not implemented); see cell at line " + std::to_string(c.line));
   }
   return s;
 }

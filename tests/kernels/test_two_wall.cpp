@@ -263,3 +263,119 @@ TEST_CASE("Two walls in a periodic box: periodic and symmetric and equal to the 
   INFO("regular part, periodic\n" << r << "\nfrom the images\n" << images);
   CHECK((r - images).cwiseAbs().maxCoeff() < 1e-4 * r.cwiseAbs().maxCoeff());
 }
+
+TEST_CASE("Two walls in a periodic box: the tabulated lattice sum and the image split match the direct sums", "[kernels][walls]") {
+  const double W = 2.9, Ly = 18.0, Lz = 25.0;
+  kernels::TwoWallTable::Options o;
+  o.tol = 1e-6;
+  const TwoWallKernel base(W, o);
+  const kernels::PeriodicTwoWall G(base, Ly, Lz);
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  // the lattice sum without its central term, interpolated over the box and a margin of 3
+  double err = 0, big = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector2d rho(U(gen) * (0.5 * Ly + 3.0), U(gen) * (0.5 * Lz + 3.0));
+    const Eigen::Matrix2d d = G.dipole_lattice(rho, true);
+    err = std::max(err, (G.dipole_lattice_excluding_central(rho) - d).cwiseAbs().maxCoeff());
+    big = std::max(big, d.cwiseAbs().maxCoeff());
+  }
+  INFO("lattice table: max error " << err << " of max " << big);
+  CHECK(err < 1e-8 * big);
+  // G_per against the same images summed with the base kernel (all within rho_c) plus the
+  // Hele-Shaw lattice sum of the others, at the kernel's tolerance
+  auto A = [&](double xt, double xs) {
+    xt += 0.5 * W, xs += 0.5 * W;
+    return 12.0 * xt * (W - xt) * xs * (W - xs) / (W * W * W);
+  };
+  double e = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d x(0.45 * W * U(gen), 0.5 * Ly * U(gen), 0.5 * Lz * U(gen));
+    const Eigen::Vector3d y(0.45 * W * U(gen), 0.5 * Ly * U(gen), 0.5 * Lz * U(gen));
+    const Eigen::Vector2d rho(x[1] - y[1], x[2] - y[2]);
+    Eigen::Matrix3d ref = Eigen::Matrix3d::Zero();
+    Eigen::Matrix2d far = G.dipole_lattice(rho, false);
+    for (int m = -3; m <= 3; ++m)
+      for (int n = -3; n <= 3; ++n) {
+        const Eigen::Vector2d r = rho - Eigen::Vector2d(m * Ly, n * Lz);
+        if (r.norm() >= G.rho_c()) continue;
+        ref += base.tensor(x, y + Eigen::Vector3d(0.0, m * Ly, n * Lz), false);
+        far -= (2.0 * r * r.transpose() / r.squaredNorm() - Eigen::Matrix2d::Identity()) / r.squaredNorm();
+      }
+    ref.block<2, 2>(1, 1) += A(x[0], y[0]) * far;
+    e = std::max(e, (G.tensor(x, y, false) - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff());
+  }
+  INFO("periodic tensor against the image sum: max relative error " << e);
+  CHECK(e < 1e-6);
+}
+
+TEST_CASE("Two walls in a periodic box: the stress kernel is the derivative of G, divergence-free, periodic", "[kernels][walls]") {
+  const double W = 3.0, Ly = 9.0, Lz = 16.0;
+  kernels::TwoWallTable::Options o;
+  o.tol = 1e-8;
+  const TwoWallKernel base(W, o);
+  const kernels::PeriodicTwoWall G(base, Ly, Lz);
+  // the lattice sums from the table against the direct ones, f3 included
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double e3 = 0, m3 = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector2d rho(U(gen) * 0.5 * Ly, U(gen) * 0.5 * Lz);
+    const auto a = G.lattice_sums_excluding_central(rho), b = G.lattice_sums(rho, true);
+    e3 = std::max({e3, std::abs(a.f1 - b.f1), std::abs(a.f3 - b.f3)});
+    m3 = std::max({m3, std::abs(b.f1), std::abs(b.f3)});
+  }
+  INFO("lattice table f1, f3: max error " << e3 << " of " << m3);
+  CHECK(e3 < 1e-8 * m3);
+  const double h = 1e-4;
+  for (const auto& [y, x] : {std::pair<Eigen::Vector3d, Eigen::Vector3d>{{0.4, 0.3, -0.7}, {-0.5, 1.1, 0.9}},
+                             {{-1.2, 3.9, 6.5}, {0.6, -0.4, -1.0}},
+                             {{0.1, -4.0, 7.7}, {1.3, 3.0, -7.5}}}) {
+    const auto T = G.periodic_stress(y, x);
+    double scale = 0;
+    for (int i = 0; i < 3; ++i) scale = std::max(scale, T[i].cwiseAbs().maxCoeff());
+    // velocity gradients by central differences of the periodic part of G (target y)
+    std::array<Eigen::Matrix3d, 3> dG;
+    for (int m = 0; m < 3; ++m) {
+      const Eigen::Vector3d d = h * Eigen::Vector3d::Unit(m);
+      dG[m] = (G.periodic_part(y + d, x) - G.periodic_part(y - d, x)) / (2 * h);
+    }
+    double egrad = 0, epress = 0, ediv = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k)
+          if (j != k) egrad = std::max(egrad, std::abs(T[i](j, k) - dG[k](j, i) - dG[j](k, i)));
+      // the pressure, read off each diagonal entry, must be one number
+      const double p0 = 2 * dG[0](0, i) - T[i](0, 0);
+      for (int j = 1; j < 3; ++j) epress = std::max(epress, std::abs(2 * dG[j](j, i) - T[i](j, j) - p0));
+    }
+    // momentum balance of the image flows: d/dy_k T_ijk = 0
+    std::array<std::array<Eigen::Matrix3d, 3>, 3> Tp, Tm;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d d = h * Eigen::Vector3d::Unit(k);
+      Tp[k] = G.periodic_stress(y + d, x), Tm[k] = G.periodic_stress(y - d, x);
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double div = 0;
+        for (int k = 0; k < 3; ++k) div += (Tp[k][i](j, k) - Tm[k][i](j, k)) / (2 * h);
+        ediv = std::max(ediv, std::abs(div));
+      }
+    // periodic in the stress point, and the full kernel is the base kernel plus this part
+    const auto Ts = G.periodic_stress(y + Eigen::Vector3d(0.0, -Ly, 2 * Lz), x);
+    const auto Tf = G.stress(y, x, false), Tb = base.stress(y, x, false);
+    double eper = 0, esum = 0;
+    for (int i = 0; i < 3; ++i) {
+      const auto Tn = base.stress(y + Eigen::Vector3d(0.0, -Ly, 2 * Lz), x, false);
+      eper = std::max(eper, (Ts[i] + Tn[i] - Tf[i]).cwiseAbs().maxCoeff());
+      esum = std::max(esum, (Tf[i] - Tb[i] - T[i]).cwiseAbs().maxCoeff());
+    }
+    INFO("y = " << y.transpose() << ", x = " << x.transpose() << ": scale " << scale << ", gradient " << egrad << ", pressure "
+                << epress << ", divergence " << ediv << ", periodicity " << eper << ", sum " << esum);
+    CHECK(egrad < 1e-6 * scale);
+    CHECK(epress < 1e-6 * scale);
+    CHECK(ediv < 1e-5 * scale);
+    CHECK(eper < 1e-7 * scale);
+    CHECK(esum < 1e-12 * scale);
+  }
+}

@@ -83,8 +83,8 @@ TEST_CASE("Scene: resolution and box checks", "[scene]") {
   CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\n" + capsule), Contains("needs its box"));
   CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\nbox = [18, 36]\n" + capsule), Contains("between two walls only"));
   const std::string pbox = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [18, 36]\n";
-  CHECK_THROWS_WITH(parse(pbox + "[[cell]]\nmodel = \"rigid\"\n"), Contains("viscosity_ratio = 1"));
-  CHECK_THROWS_WITH(parse(pbox + capsule + "viscosity_ratio = 5.0\n"), Contains("periodic double layer is not implemented"));
+  CHECK_NOTHROW(parse(pbox + "[[cell]]\nmodel = \"rigid\"\n"));  // the periodic double layer
+  CHECK_NOTHROW(parse(pbox + capsule + "viscosity_ratio = 5.0\n"));
   CHECK_THAT(scene::describe(parse(pbox + capsule)), Contains("box L_y x L_z = 18 x 36"));
   CHECK_THROWS_WITH(parse("[domain]\nwalls = \"two\"\n" + capsule), Contains("need the gap"));
 }
@@ -154,4 +154,33 @@ TEST_CASE("Scene: random placement at a 2D area fraction, reproducible by its se
   CHECK_THROWS_WITH(parse(tpl + "[placement]\ncount = 40\narea_fraction = 0.5\n"), Contains("lower area_fraction"));
   CHECK_THROWS_WITH(parse(tpl + capsule + "[placement]\narea_fraction = 0.1\n"), Contains("copies one [[cell]]"));
   CHECK_THROWS_WITH(parse(tpl + "[placement]\ncount = 3\n"), Contains("needs the 2D area fraction"));
+}
+
+TEST_CASE("Scene: random placement in a periodic box fills the box, minimum-image clearance", "[scene]") {
+  const std::string box = "[domain]\nwalls = \"two\"\ngap = 2.9\nlateral = \"periodic\"\nbox = [18.0, 25.0]\n";
+  const std::string cell = "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\n";
+  const scene::Scene a = parse(box + cell + "[placement]\ncount = 5\nseed = 7\n");
+  REQUIRE(a.cells.size() == 5);
+  double ymax = 0, zmax = 0;
+  for (std::size_t i = 0; i < 5; ++i) {
+    ymax = std::max(ymax, std::abs(a.cells[i].center.y()));
+    zmax = std::max(zmax, std::abs(a.cells[i].center.z()));
+    for (std::size_t j = 0; j < i; ++j) {
+      Eigen::Vector3d d = a.cells[i].center - a.cells[j].center;
+      d.y() -= 18.0 * std::round(d.y() / 18.0);
+      d.z() -= 25.0 * std::round(d.z() / 25.0);
+      CHECK(d.norm() > 2.0);
+    }
+  }
+  CHECK(ymax <= 9.0);
+  CHECK(zmax <= 12.5);
+  CHECK(zmax > 6.25);  // spread over the box, not a square of the default area fraction
+  CHECK_THAT(scene::describe(a), Contains("area fraction 0.0349") && Contains("in the periodic box"));
+  CHECK_THROWS_WITH(parse(box + cell + "[placement]\ncount = 5\narea_fraction = 0.2\n"),
+                    Contains("count pi R^2/(L_y L_z)"));
+  CHECK_NOTHROW(parse(box + cell + "[placement]\ncount = 5\narea_fraction = 0.0349\n"));
+  CHECK_THROWS_WITH(parse(box + cell + "[placement]\ncount = 200\n"), Contains("enlarge [domain] box"));
+  // cells given by hand that overlap only through the box boundary
+  const std::string two = box + cell + "center = [0.0, 0.0, 12.0]\n" + cell + "center = [0.0, 0.0, -12.0]\n";
+  CHECK_THROWS_WITH(parse(two), Contains("across the periodic box boundary"));
 }

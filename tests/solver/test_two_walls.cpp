@@ -113,3 +113,36 @@ TEST_CASE("A periodic box between two walls: images across the boundary, and the
   CHECK(db < 1e-3 * m);
   CHECK(ds > 10 * db);
 }
+
+TEST_CASE("A periodic box between two walls with a rigid sphere and a viscous drop: the periodic double layer",
+          "[solver][walls]") {
+  // the same checks as for capsules, now through GMRES with the periodic stress kernel
+  auto velocities = [](const std::string& domain, double z2) {
+    const std::string text = domain +
+                             "[[cell]]\nmodel = \"rigid\"\ncenter = [-0.05, 0.0, -1.4]\n"
+                             "[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 5.0\ncenter = [0.05, 0.0, " +
+                             std::to_string(z2) + "]\n[numerics]\np = 4\ngmres_rtol = 1e-9\n";
+    const scene::Scene s = scene::parse_scene(text, "periodic-dl.toml");
+    scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
+    std::vector<sh::ShVector> x = m.initial;
+    x[1] = surface::shapes::smoothly_deformed(x[1], 0.05);  // a deformed drop carries a load
+    return m.model->velocity(x);
+  };
+  const std::string box = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [6.0, 8.0]\n";
+  const auto a = velocities(box, 1.4), b = velocities(box, 1.4 - 8.0);
+  const auto big = velocities("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [80.0, 80.0]\n", 1.4);
+  const auto free = velocities("[domain]\nwalls = \"two\"\ngap = 3.0\n", 1.4);
+  double d = 0, m = 0, db = 0, ds = 0;
+  for (std::size_t i = 0; i < 2; ++i)
+    for (int c = 0; c < 3; ++c) {
+      d = std::max(d, (a[i][c].c - b[i][c].c).cwiseAbs().maxCoeff());
+      m = std::max(m, a[i][c].c.cwiseAbs().maxCoeff());
+      db = std::max(db, (big[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
+      ds = std::max(ds, (a[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
+    }
+  INFO("shifted by a box length: " << d << " of " << m << "; box 80 x 80: " << db << ", box 6 x 8: " << ds
+                                   << " from the unbounded gap");
+  CHECK(d < 1e-7 * m);  // GMRES tolerance 1e-9
+  CHECK(db < 1e-3 * m);
+  CHECK(ds > 10 * db);
+}

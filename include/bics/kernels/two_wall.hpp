@@ -18,6 +18,7 @@
 //    exp(-pi rho/W)). Tables are built once per gap and tolerance
 //    (in parallel over MPI ranks) and may be cached in an HDF5 file.
 #include <cmath>
+#include <complex>
 #include <memory>
 #include <mpi.h>
 #include <string>
@@ -65,6 +66,9 @@ class TwoWallTable {
   WallScalars correction(double rho, double xt, double xs, bool derivatives = true) const;
   /// G_W minus the Blake images of both walls: the part smooth on the scale W.
   WallScalars smooth(double rho, double xt, double xs, bool derivatives = true) const;
+  /// G minus the Hele-Shaw dipole, for rho >= rho_mid() only (zero beyond rho_far()).
+  WallScalars beyond_hele_shaw(double rho, double xt, double xs, bool derivatives = false) const;
+  double rho_mid() const { return rho_mid_; }
   /// The tabulated near part of it (|rho| < W), for tests.
   WallScalars remainder(double rho, double xt, double xs, bool derivatives = true) const;
 
@@ -111,6 +115,10 @@ class TwoWallKernel : public Kernel {
   const TwoWallTable* table() const { return table_.get(); }
   /// G (or G - S) for one pair, u = G F/(8 pi mu).
   Eigen::Matrix3d tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, bool regular) const;
+  /// G - S minus the Blake images of both walls for one pair (the part smooth on the scale W), and
+  /// its stress kernel (arguments as for stress()).
+  Eigen::Matrix3d smooth_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y) const;
+  std::array<Eigen::Matrix3d, 3> smooth_stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x) const;
   /// T[i](j, k) = T_ijk(y, x): stress at y of the flow due to a unit force e_i at x (or its regular part).
   std::array<Eigen::Matrix3d, 3> stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x, bool regular) const;
 
@@ -143,23 +151,50 @@ class PeriodicTwoWall {
   PeriodicTwoWall(const TwoWallKernel& base, double Ly, double Lz, double rho_c = 0.0);
   /// G_per (or G_per minus the free-space Stokeslet of the image y itself when regular).
   Eigen::Matrix3d tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, bool regular) const;
+  /// G_per minus the image y itself: the Hele-Shaw dipoles of all other images (lattice sum) plus
+  /// G minus Hele-Shaw for those within rho_c. Smooth near x = y.
+  Eigen::Matrix3d periodic_part(const Eigen::Vector3d& x, const Eigen::Vector3d& y) const;
+  /// The stress kernel of G_per, T[i](j, k) = T_ijk(y, x) (stress at y of a unit force e_i at x and
+  /// its images), or its regular part; and the part of it due to the images other than x itself.
+  /// The pressure is the periodic one (no mean gradient), as for the velocity.
+  std::array<Eigen::Matrix3d, 3> stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x, bool regular) const;
+  std::array<Eigen::Matrix3d, 3> periodic_stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x) const;
+
+  /// Lattice sums of the two-dimensional potential log r: with zeta = z + i y and
+  /// f(zeta) = sum_m log sin(pi (zeta - i m Ly)/Lz) (rows along z, m = 0, +-1, ...), f1, f2, f3 its
+  /// first, second and third derivatives, the rows +m and -m taken together. Then the gradient of
+  /// sum log r is (-Im f1, Re f1) in (y, z), up to the linear term of the periodic value.
+  struct LatticeSums {
+    std::complex<double> f1, f2, f3;
+  };
+  LatticeSums lattice_sums(const Eigen::Vector2d& rho, bool exclude_central) const;
+  /// The same without the term (0, 0), interpolated from a table over the box and a margin when
+  /// rho lies in it, else summed.
+  LatticeSums lattice_sums_excluding_central(const Eigen::Vector2d& rho) const;
   /// The lattice sum over all (m, n) of (2 rr/r^2 - I)/r^2, r = rho - (m Ly, n Lz), as the (y, z)
   /// block (periodic-pressure value), optionally without the term (0, 0) (finite at rho = 0 then).
   Eigen::Matrix2d dipole_lattice(const Eigen::Vector2d& rho, bool exclude_central = false) const;
+  /// dipole_lattice(rho, true) from the table.
+  Eigen::Matrix2d dipole_lattice_excluding_central(const Eigen::Vector2d& rho) const;
   double rho_c() const { return rho_c_; }
 
  private:
   const TwoWallKernel& base_;
   double Ly_, Lz_, rho_c_;
+  // lattice_sums(rho, true) on a uniform grid: node (i, j) at (ylo + i h, zlo + j h), six values per
+  // node (Re and Im of f1, f2, f3), interpolated three nodes inside its edges
+  double h_ = 0, ylo_ = 0, zlo_ = 0;
+  int ny_ = 0, nz_ = 0;
+  std::vector<double> lattice_;
+  Eigen::Matrix2d from_f2(std::complex<double> f2) const;
 };
-
 }  // namespace bics::kernels
 
 namespace bics::kernels {
 
-/// The periodic two-wall kernel for the solver (single layer only: cells without viscosity
-/// contrast). Its images and smooth parts are those of the given pair of points; the solver
-/// shifts each source cell to its image nearest the target cell (lattice_shift).
+/// The periodic two-wall kernel for the solver, single and double layer. Its images and smooth
+/// parts are those of the given pair of points; the solver shifts each source cell to its image
+/// nearest the target cell (lattice_shift).
 class PeriodicTwoWallKernel : public Kernel {
  public:
   PeriodicTwoWallKernel(double gap, const TwoWallTable::Options& opt, double Ly, double Lz);
@@ -168,10 +203,14 @@ class PeriodicTwoWallKernel : public Kernel {
   void stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
   bool has_regular_part() const override { return true; }
   void regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
   bool splits_regular_part() const override { return true; }
   void image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void image_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
   void smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const override;
+  void smooth_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const override;
   double wall_distance(const Eigen::Vector3d& x) const override { return base_.wall_distance(x); }
+  const PeriodicTwoWall& periodic() const { return per_; }
   Eigen::Vector3d lattice_shift(const Eigen::Vector3d& d) const override;
 
  private:
