@@ -1,5 +1,5 @@
 // bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA]
-//           [--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]
+//           [--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]
 //
 // The pair-interaction study between two walls (issue: blood-crystal physics). For each gap W two
 // cells start on the mid-plane: capsules (reduced volume 0.98, neo-Hookean, capillary number CA in
@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 namespace {
 const char* pair_usage =
     "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
-    "[--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]";
+    "[--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]";
 
 std::vector<double> parse_list(const std::string& key, const std::string& v) {
   std::vector<double> out;
@@ -65,6 +65,7 @@ int pair(const Args& args) {
   std::vector<double> gaps = {2.9, 3.5, 4.0, 5.0, 6.0};
   std::string model = "capsule", integrator = "rk4";
   double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, bending = -1.0, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
+  double gmres_rtol = 1e-10;
   bool ca_given = false;
   int p = 6;
   std::vector<double> box;
@@ -83,6 +84,7 @@ int pair(const Args& args) {
     else if (a == "--bending") bending = parse_value(a, value());
     else if (a == "--p") p = int(parse_value(a, value()));
     else if (a == "--integrator") integrator = value();
+    else if (a == "--gmres-rtol") gmres_rtol = parse_value(a, value());
     else if (a == "--dt") dt = parse_value(a, value());
     else if (a == "--t-max") t_max = parse_value(a, value());
     else if (a == "--window") window = parse_value(a, value());
@@ -94,6 +96,7 @@ int pair(const Args& args) {
   }
   require(model == "capsule" || model == "rbc" || model == "rigid",
           "--model must be capsule, rbc or rigid (got '" + model + "')");
+  require(gmres_rtol > 0 && gmres_rtol <= 1e-2, "--gmres-rtol must lie in (0, 1e-2] (rigid spheres only solve with GMRES)");
   require(integrator == "rk4" || integrator == "heun", "--integrator must be rk4 or heun (got '" + integrator + "')");
   require(model != "rigid" || (!ca_given && bending < 0), "--ca and --bending do not apply to rigid spheres; remove them");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
@@ -145,7 +148,7 @@ int pair(const Args& args) {
       sc << "axis = " << (model == "rbc" ? "[1.0, 0.0, 0.0]" : "[0.0, 0.0, 1.0]") << "\ncenter = [" << s * dx0 << ", 0.0, "
          << s * 0.5 * dz0 * W << "]\n";
     }
-    sc << "[numerics]\np = " << p << "\nupsample = 2\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\nt_end = " << t_max << "\n";
+    sc << "[numerics]\np = " << p << "\nupsample = 2\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\ngmres_rtol = " << gmres_rtol << "\nt_end = " << t_max << "\n";
     const scene::Scene s = scene::parse_scene(sc.str(), "pair W = " + std::to_string(W));
     scene::RunModel m = scene::build(s, comm);
     solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s));

@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """Plots of a `bics pair` study: DIR/pair-dz0.png (dZ0 versus W with the theory's stable 1.805 W
-and unstable 0.409 W branches) and DIR/pair-orbits.png (dX(t) versus dZ(t) per gap).
+and unstable 0.409 W branches) and DIR/pair-orbits.png (dX(t) versus dZ(t) per gap); with
+--compare LABEL=DIR (repeatable) also DIR/pair-dz-t.png, dZ(t) of the gaps the studies share
+(a rigid control, another resolution or a periodic box) on one plot.
 
-    /usr/bin/python3 scripts/plot_pair_study.py out/pair
+    /usr/bin/python3 scripts/plot_pair_study.py out/pair [--compare rigid=out/pair-rigid]
 """
+import argparse
 import csv
 import glob
 import os
@@ -15,7 +18,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def main(d):
+def orbits(d):
+    out = {}
+    for path in sorted(glob.glob(os.path.join(d, "orbit-W*.csv"))):
+        with open(path) as f:
+            out[float(os.path.basename(path)[len("orbit-W"):-len(".csv")])] = list(csv.DictReader(f))
+    return out
+
+
+def main(d, compare):
     with open(os.path.join(d, "pair.csv")) as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -35,10 +46,8 @@ def main(d):
     fig.tight_layout()
     fig.savefig(os.path.join(d, "pair-dz0.png"), dpi=130)
     fig, ax = plt.subplots(figsize=(5, 3.6))
-    for path in sorted(glob.glob(os.path.join(d, "orbit-W*.csv"))):
-        with open(path) as f:
-            o = list(csv.DictReader(f))
-        gap = float(os.path.basename(path)[len("orbit-W"):-len(".csv")])
+    mine = orbits(d)
+    for gap, o in mine.items():
         ax.plot([float(q["dZ"]) / gap for q in o], [float(q["dX"]) for q in o], label=f"W = {gap:g} R")
     ax.axvline(1.805, color="k", lw=0.8)
     ax.set_xlabel("dZ / W")
@@ -47,7 +56,35 @@ def main(d):
     fig.tight_layout()
     fig.savefig(os.path.join(d, "pair-orbits.png"), dpi=130)
     print("wrote", os.path.join(d, "pair-dz0.png"), "and", os.path.join(d, "pair-orbits.png"))
+    if not compare:
+        return
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    n = 0
+    for label, other in compare:
+        theirs = orbits(other)
+        for gap in sorted(set(mine) & set(theirs)):
+            for name, o, ls in ((os.path.basename(os.path.normpath(d)), mine[gap], "-"), (label, theirs[gap], "--")):
+                ax.plot([float(q["t"]) for q in o], [float(q["dZ"]) for q in o], ls, color=f"C{n % 10}",
+                        label=f"{name}, W = {gap:g} R")
+            n += 1
+    if n == 0:
+        sys.exit("--compare: the studies share no gap")
+    ax.set_xlabel("strain units")
+    ax.set_ylabel("dZ / R")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "pair-dz-t.png"), dpi=130)
+    print("wrote", os.path.join(d, "pair-dz-t.png"))
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "out/pair")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("dir", nargs="?", default="out/pair")
+    ap.add_argument("--compare", action="append", default=[], metavar="LABEL=DIR")
+    a = ap.parse_args()
+    pairs = []
+    for c in a.compare:
+        if "=" not in c:
+            sys.exit(f"--compare takes LABEL=DIR (got '{c}')")
+        pairs.append(tuple(c.split("=", 1)))
+    main(a.dir, pairs)

@@ -23,6 +23,7 @@ add_executable(bics_tests
   solver/test_simulation.cpp
   solver/test_wall.cpp
   solver/test_two_walls.cpp
+  solver/test_hard.cpp
   solver/test_stresslet.cpp
   solver/test_semi_implicit.cpp
   scene/test_scene.cpp

@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""Pattern of a many-cell run in a periodic box (the seed's Fig. 4 set-up): reads DIR/diagnostics.csv
+and DIR/summary.json of `bics run`, writes DIR/crystal.png (the final positions in the (z, y) plane,
+3 x 3 boxes, and the nearest-neighbour distances and heights over time) and prints the final
+pattern: positions in the box, nearest-neighbour distances, how far the pattern still moves over
+the last WINDOW strain units, and its mirror symmetry about the flow direction (the smallest
+mismatch, over mirror lines y = const, between the pattern and its reflection, cells matched by
+nearest images).
+
+usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T]"""
+import argparse
+import csv
+import itertools
+import json
+import math
+import os
+import re
+
+
+def wrap(d, L):
+    return d - L * round(d / L)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("dir")
+    ap.add_argument("--window", type=float, default=10.0, help="strain units over which the pattern's motion is measured")
+    a = ap.parse_args()
+    with open(os.path.join(a.dir, "summary.json")) as f:
+        summary = json.load(f)
+    m = re.search(r"box L_y x L_z = ([0-9.eE+-]+) x ([0-9.eE+-]+)", summary["resolved"])
+    if not m:
+        raise SystemExit(f"{a.dir}: not a run in a periodic box (no box in summary.json)")
+    Ly, Lz = float(m.group(1)), float(m.group(2))
+    with open(os.path.join(a.dir, "diagnostics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if len(rows) < 2:
+        raise SystemExit(f"{a.dir}/diagnostics.csv has no time series yet")
+    n = 0
+    while f"cell{n + 1}_y" in rows[0]:
+        n += 1
+    t = [float(r["t"]) for r in rows]
+    pos = [[(float(r[f"cell{i + 1}_x"]), float(r[f"cell{i + 1}_y"]), float(r[f"cell{i + 1}_z"])) for i in range(n)] for r in rows]
+
+    def nn(p):  # nearest-neighbour distance of each cell (minimum image in y, z)
+        out = []
+        for i in range(n):
+            out.append(min(math.hypot(wrap(p[i][1] - p[j][1], Ly), wrap(p[i][2] - p[j][2], Lz)) for j in range(n) if j != i))
+        return out
+
+    def relative(p):  # positions relative to cell 1, minimum image
+        return [(wrap(q[1] - p[0][1], Ly), wrap(q[2] - p[0][2], Lz)) for q in p]
+
+    def mirror_mismatch(p):
+        best = math.inf
+        ys = [q[1] for q in p]
+        axes = set()
+        for i in range(n):
+            for j in range(n):
+                for k in (0, 1):  # y0 and y0 + Ly/2 give the same mirror in a periodic box
+                    axes.add(0.5 * (ys[i] + ys[j]) + 0.5 * k * Ly)
+        for y0 in axes:
+            refl = [(2 * y0 - q[1], q[2]) for q in p]
+            for perm in itertools.permutations(range(n)):
+                e = max(math.hypot(wrap(p[i][1] - refl[perm[i]][0], Ly), wrap(p[i][2] - refl[perm[i]][1], Lz)) for i in range(n))
+                best = min(best, e)
+        return best
+
+    final = pos[-1]
+    k0 = next(k for k in range(len(t)) if t[k] >= t[-1] - a.window - 1e-9)
+    drift = max(math.hypot(wrap(r1[0] - r0[0], Ly), wrap(r1[1] - r0[1], Lz)) for r0, r1 in zip(relative(pos[k0]), relative(final)))
+    print(f"{a.dir}: {n} cells in a box {Ly:g} x {Lz:g}, t = {t[-1]:g}")
+    for i, q in enumerate(final):
+        print(f"  cell {i + 1}: x = {q[0]:+.4f}  y = {wrap(q[1], Ly):+8.4f}  z = {wrap(q[2], Lz):+8.4f}")
+    print("  nearest-neighbour distances: " + ", ".join(f"{d:.3f}" for d in nn(final)))
+    print(f"  largest change of the relative positions over the last {t[-1] - t[k0]:g} strain units: {drift:.4f} R")
+    if n <= 6:
+        print(f"  mirror symmetry about the flow direction: mismatch {mirror_mismatch(final):.3f} R")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib not found (Debian: apt-get install python3-matplotlib); no plot written")
+        return
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.5), gridspec_kw={"width_ratios": [1.3, 1]})
+    for i, q in enumerate(final):
+        y, z = wrap(q[1], Ly), wrap(q[2], Lz)
+        for a_, b_ in itertools.product((-1, 0, 1), repeat=2):
+            ax.add_patch(plt.Circle((z + b_ * Lz, y + a_ * Ly), 1.0, color=f"C{i}", alpha=1.0 if a_ == b_ == 0 else 0.4))
+    ax.add_patch(plt.Rectangle((-Lz / 2, -Ly / 2), Lz, Ly, fill=False, lw=1.2))
+    ax.set_xlim(-1.5 * Lz, 1.5 * Lz)
+    ax.set_ylim(-1.5 * Ly, 1.5 * Ly)
+    ax.set_aspect("equal")
+    ax.set_xlabel("z / R (flow)")
+    ax.set_ylabel("y / R (vorticity)")
+    ax.set_title(f"t = {t[-1]:g}: {n} cells, box {Ly:g} x {Lz:g} (3 x 3 boxes)")
+    d = [nn(p) for p in pos]
+    for i in range(n):
+        bx.plot(t, [di[i] for di in d], color=f"C{i}", label=f"cell {i + 1}")
+    bx.set_xlabel("strain units")
+    bx.set_ylabel("nearest-neighbour distance / R")
+    bx2 = bx.twinx()
+    for i in range(n):
+        bx2.plot(t, [p[i][0] for p in pos], color=f"C{i}", ls=":", lw=0.8)
+    bx2.set_ylabel("x / R (dotted)")
+    bx.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    png = os.path.join(a.dir, "crystal.png")
+    fig.savefig(png, dpi=120)
+    print(f"  wrote {png}")
+
+
+if __name__ == "__main__":
+    main()
