@@ -22,17 +22,23 @@ std::string TwoWallKernel::name() const {
   return s.str();
 }
 
+namespace {
+void require_in_gap(double xt, double xs, double W) {
+  if (std::abs(xt) > 0.5 * W || std::abs(xs) >= 0.5 * W)
+    throw Error("two-wall kernel: a point lies outside the gap |x| < W/2 = " + std::to_string(0.5 * W) + " (x = " +
+                std::to_string(std::abs(xt) > 0.5 * W ? xt : xs) +
+                "); keep every cell between the walls. In a run this means a cell crossed a wall: the run went "
+                "unstable (lower dt or use the adaptive integrator) or a cell was pushed into a wall");
+}
+}  // namespace
+
 WallScalars TwoWallKernel::scalars(double rho, double xt, double xs, bool derivatives) const {
-  if (std::abs(xt) > 0.5 * W_ || std::abs(xs) >= 0.5 * W_)
-    throw Error("two-wall kernel: a point lies outside the gap |x| < W/2 = " + std::to_string(0.5 * W_) +
-                "; keep every cell between the walls");
+  require_in_gap(xt, xs, W_);
   return exact_ ? exact_->correction(rho, xt, xs) : table_->correction(rho, xt, xs, derivatives);
 }
 
 WallScalars TwoWallKernel::smooth_scalars(double rho, double xt, double xs, bool derivatives) const {
-  if (std::abs(xt) > 0.5 * W_ || std::abs(xs) >= 0.5 * W_)
-    throw Error("two-wall kernel: a point lies outside the gap |x| < W/2 = " + std::to_string(0.5 * W_) +
-                "; keep every cell between the walls");
+  require_in_gap(xt, xs, W_);
   return table_ ? table_->smooth(rho, xt, xs, derivatives) : exact_->remainder(rho, xt, xs);
 }
 

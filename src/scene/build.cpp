@@ -46,6 +46,7 @@ RunModel build(const Scene& s, MPI_Comm comm) {
       spec.membrane = std::make_unique<membrane::Membrane>(x0, q);
       if (c.model == "drop") {
         spec.membrane->add(std::make_unique<membrane::SurfaceTensionLaw>(s.shear_rate / c.Ca));
+        spec.normal_motion = true;
       } else {
         const double Gs = s.shear_rate / c.Ca;  // Ca = mu gamma_dot R/G_s with mu = R = 1
         if (c.law == "skalak") spec.membrane->add(std::make_unique<membrane::SkalakLaw>(Gs, c.C));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bics/surface/surface.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 
@@ -26,10 +27,16 @@ std::vector<sh::ShVector> CellModel::loads(const std::vector<sh::ShVector>& x) c
 std::vector<sh::ShVector> CellModel::velocity(const std::vector<sh::ShVector>& x) {
   std::vector<Body> bodies(cells_.size());
   for (std::size_t i = 0; i < cells_.size(); ++i) bodies[i] = cells_[i].body;
-  const std::vector<Points> u = solver_.solve(x, loads(x), bodies);
+  std::vector<Points> u = solver_.solve(x, loads(x), bodies);
   std::vector<sh::ShVector> uc(u.size());
-  for (std::size_t i = 0; i < u.size(); ++i)
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (cells_[i].normal_motion) {
+      const Points n = quadrature::to_points(surface::Surface(tp_, x[i]).normal());
+      const Eigen::VectorXd un = (u[i].cwiseProduct(n)).rowwise().sum();
+      u[i] = n.array().colwise() * un.array();
+    }
     uc[i] = tp_.analyze(quadrature::to_grid(u[i], tp_.grid().nlat(), tp_.grid().nlon()));
+  }
   return uc;
 }
 

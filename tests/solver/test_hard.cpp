@@ -12,12 +12,13 @@ using namespace bics;
 
 namespace {
 struct Run {
-  double volume_error = 0, area_error = 0, D_max = 0;
+  double volume_error = 0, area_error = 0, D_max = 0, D_last = 0, D_min_late = 1e300, D_max_late = 0;
   int iterations_max = 0;
   bool finite = true;
   double t = 0;
 };
-Run run(const std::string& text, double t_end) {
+// late: the time from which D_min_late, D_max_late are recorded
+Run run(const std::string& text, double t_end, double late = 1e300) {
   const scene::Scene s = scene::parse_scene(text, "hard.toml");
   scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
   solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s));
@@ -29,7 +30,9 @@ Run run(const std::string& text, double t_end) {
     r.finite = std::isfinite(surf.volume()) && std::isfinite(surf.area());
     r.volume_error = std::max(r.volume_error, std::abs(sim.drift()[0].volume_error));
     r.area_error = std::max(r.area_error, std::abs(sim.drift()[0].area_error));
-    r.D_max = std::max(r.D_max, diagnostics::taylor_deformation(surf).D);
+    r.D_last = diagnostics::taylor_deformation(surf).D;
+    r.D_max = std::max(r.D_max, r.D_last);
+    if (sim.time() >= late) r.D_min_late = std::min(r.D_min_late, r.D_last), r.D_max_late = std::max(r.D_max_late, r.D_last);
     r.iterations_max = std::max(r.iterations_max, m.model->last_iterations());
   }
   r.t = sim.time();
@@ -75,4 +78,32 @@ TEST_CASE("An RBC (reduced volume 0.64) at Ca = 1 for 20 strain units", "[solver
   CHECK(r.volume_error < 1e-3);  // measured 8.8e-4
   CHECK(r.area_error < 2e-2);
   CHECK(r.D_max < 0.9);
+}
+
+TEST_CASE("A drop in shear for 10 strain units: steady, its points moving with the normal velocity", "[solver][hard]") {
+  // Without the normal-motion rule the tangential (tank-treading) velocity shears the
+  // parametrization: D then wanders by 5 % and the volume error reaches 8e-4 within 5 strain units.
+  const Run r = run("[[cell]]\nmodel = \"drop\"\nCa = 0.05\n[numerics]\np = 8\nupsample = 2\ndt = 0.01\n", 10.0, 2.0);
+  INFO("D from " << r.D_min_late << " to " << r.D_max_late << " over t = 2 ... 10 (Taylor 0.0546875), volume error "
+                 << r.volume_error);
+  CHECK(r.finite);
+  CHECK(r.volume_error < 1e-6);
+  CHECK(r.D_max_late - r.D_min_late < 1e-4);
+  CHECK(std::abs(r.D_last / 0.0546875 - 1.0) < 0.005);
+}
+
+TEST_CASE("A drop on the mid-plane between two walls: Shapira and Haber's confinement correction", "[solver][walls]") {
+  // D = Ca (19 lambda + 16)/(16 lambda + 16) [1 + 5.6996 (1 + 2.5 lambda)/(1 + lambda) (a/W)^3], lambda = 1
+  const double Ca = 0.05, DT = Ca * 35.0 / 32.0;
+  for (double W : {4.0, 6.0}) {
+    const Run r = run("[domain]\nwalls = \"two\"\ngap = " + std::to_string(W) + "\n[[cell]]\nmodel = \"drop\"\nCa = 0.05\n"
+                      "[numerics]\np = 8\nupsample = 2\ndt = 0.01\n",
+                      1.5);  // D is steady to 3e-4 by then
+    const double Dsh = DT * (1.0 + 5.6996 * 3.5 / 2.0 / (W * W * W));
+    INFO("W = " << W << ": D = " << r.D_last << ", Shapira-Haber " << Dsh << ", unbounded (Taylor) " << DT);
+    CHECK(r.finite);
+    CHECK(std::abs(r.D_last / Dsh - 1.0) < 0.01);  // measured -0.48 % (W = 4), -0.04 % (W = 6)
+    // the wall's share of D, against the theory's (a/W)^3 term: higher orders in a/W remain
+    CHECK((r.D_last - DT) / (Dsh - DT) == Approx(1.0).margin(0.06));  // measured 0.964, 0.991
+  }
 }
