@@ -9,7 +9,7 @@
 // gap or a periodic box Ly x Lz (then dZ is the minimum image), and are advanced until the separation is stationary: the least-squares slope of dZ(t) over
 // the last WINDOW strain units below TOL (in R per strain unit), or until T_MAX (then reported as
 // not stationary). Writes DIR/pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, sign of dX0, strain units, wall
-// seconds, stationary) and DIR/orbit-W<W>.csv (t, dX, dZ) per gap; a gap already in pair.csv is
+// seconds, stationary) and DIR/orbit-W<W>.csv (t, dX, dZ, written as it grows) per gap; a gap already in pair.csv is
 // skipped, so an interrupted study continues where it stopped. Plots:
 //   /usr/bin/python3 scripts/plot_pair_study.py DIR
 #include <chrono>
@@ -162,11 +162,20 @@ int pair(const Args& args) {
       return mpi::allgather(local.data(), int(local.size()), comm);
     };
     std::vector<Point> orbit;
+    // the orbit is written as it grows (a long gap can be watched, and what was done survives an
+    // interruption); the table row follows when the gap is done
+    std::ofstream orbit_file;
+    if (rank == 0) {
+      orbit_file.open(dir / ("orbit-W" + std::to_string(W).substr(0, std::to_string(W).find('.') + 3) + ".csv"));
+      orbit_file.precision(10);
+      orbit_file << "t,dX,dZ\n";
+    }
     auto record = [&]() {
       const std::vector<double> c = centroids();
       double dz = c[5] - c[2];
       if (!box.empty()) dz -= box[1] * std::round(dz / box[1]);
       orbit.push_back({sim.time(), 0.5 * (c[3] - c[0]), dz});
+      if (rank == 0) orbit_file << orbit.back().t << "," << orbit.back().dX << "," << orbit.back().dZ << std::endl;
     };
     record();
     const auto t0 = std::chrono::steady_clock::now();
@@ -193,10 +202,7 @@ int pair(const Args& args) {
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (rank == 0) {
-      std::ofstream o(dir / ("orbit-W" + std::to_string(W).substr(0, std::to_string(W).find('.') + 3) + ".csv"));
-      o.precision(10);
-      o << "t,dX,dZ\n";
-      for (const Point& q : orbit) o << q.t << "," << q.dX << "," << q.dZ << "\n";
+      orbit_file.close();
       const Point& f = orbit.back();
       std::ofstream t(table, std::ios::app);
       t.precision(8);
