@@ -4,7 +4,7 @@ and unstable 0.409 W branches) and DIR/pair-orbits.png (dX(t) versus dZ(t) per g
 --compare LABEL=DIR (repeatable) also DIR/pair-dz-t.png, dZ(t) of the gaps the studies share
 (a rigid control, another resolution or a periodic box) on one plot.
 
-    /usr/bin/python3 scripts/plot_pair_study.py out/pair [--compare rigid=out/pair-rigid]
+    /usr/bin/python3 scripts/plot_pair_study.py out/pair [--label capsules] [--compare rigid=out/pair-rigid]
 """
 import argparse
 import csv
@@ -26,7 +26,7 @@ def orbits(d):
     return out
 
 
-def main(d, compare):
+def main(d, compare, label=None):
     with open(os.path.join(d, "pair.csv")) as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -60,10 +60,10 @@ def main(d, compare):
         return
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     n = 0
-    for label, other in compare:
+    for other_label, other in compare:
         theirs = orbits(other)
         for gap in sorted(set(mine) & set(theirs)):
-            for name, o, ls in ((os.path.basename(os.path.normpath(d)), mine[gap], "-"), (label, theirs[gap], "--")):
+            for name, o, ls in ((label or os.path.basename(os.path.normpath(d)), mine[gap], "-"), (other_label, theirs[gap], "--")):
                 ax.plot([float(q["t"]) for q in o], [float(q["dZ"]) for q in o], ls, color=f"C{n % 10}",
                         label=f"{name}, W = {gap:g} R")
             n += 1
@@ -81,10 +81,11 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("dir", nargs="?", default="out/pair")
     ap.add_argument("--compare", action="append", default=[], metavar="LABEL=DIR")
+    ap.add_argument("--label", help="name of the study DIR in the comparison plot (default: its folder name)")
     a = ap.parse_args()
     pairs = []
     for c in a.compare:
         if "=" not in c:
             sys.exit(f"--compare takes LABEL=DIR (got '{c}')")
         pairs.append(tuple(c.split("=", 1)))
-    main(a.dir, pairs)
+    main(a.dir, pairs, a.label)

@@ -64,7 +64,9 @@ add_test(NAME "cli:green-bad-point" COMMAND bics green --walls none --source 1,0
 set_tests_properties("cli:green-bad-point" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "three comma-separated numbers")
 # bics check: shipped scenes are valid, a bad one fails with its message and exit status 1
-foreach(scene capsule-shear drop-wall)
+file(GLOB shipped_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/*.toml)
+foreach(path ${shipped_scenes})
+  get_filename_component(scene ${path} NAME_WE)
   add_test(NAME "cli:check-${scene}" COMMAND bics check ${PROJECT_SOURCE_DIR}/data/scenes/${scene}.toml)
   set_tests_properties("cli:check-${scene}" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" PASS_REGULAR_EXPRESSION "scene is valid")
 endforeach()
