@@ -6,8 +6,8 @@
 // G_s units, axis along the flow), RBCs (reduced volume 0.64, the same law with the reduced bending
 // modulus KB, lying flat: axis normal to the walls) or rigid spheres (the control: no migration,
 // no membrane); they start at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in a laterally unbounded
-// gap or a periodic box Ly x Lz (then dZ is the minimum image), and are advanced until the separation is stationary: the least-squares slope of dZ(t) over
-// the last WINDOW strain units below TOL (in R per strain unit), or until T_MAX (then reported as
+// gap or a periodic box Ly x Lz (then dZ is the minimum image), and are advanced until the separation is stationary: dZ and dX each
+// varying by less than TOL x WINDOW over the last WINDOW strain units (TOL in R per strain unit), or until T_MAX (then reported as
 // not stationary). Writes DIR/pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, sign of dX0, strain units, wall
 // seconds, stationary) and DIR/orbit-W<W>.csv (t, dX, dZ, written as it grows) per gap; a gap already in pair.csv is
 // skipped, so an interrupted study continues where it stopped. Plots:
@@ -187,14 +187,13 @@ int pair(const Args& args) {
       next += 0.1;
       record();
       if (sim.time() >= 2 * window) {
-        double tm = 0, zm = 0, num = 0, den = 0;
-        int n = 0;
+        // stationary: over the last window both dZ and dX stay within tol x window (a least-squares
+        // slope alone is also small at the turning point of an overshoot)
+        double zlo = INFINITY, zhi = -INFINITY, xlo = INFINITY, xhi = -INFINITY;
         for (const Point& q : orbit)
-          if (q.t >= sim.time() - window - 1e-9) tm += q.t, zm += q.dZ, ++n;
-        tm /= n, zm /= n;
-        for (const Point& q : orbit)
-          if (q.t >= sim.time() - window - 1e-9) num += (q.t - tm) * (q.dZ - zm), den += (q.t - tm) * (q.t - tm);
-        stationary = std::abs(num / den) < tol;
+          if (q.t >= sim.time() - window - 1e-9)
+            zlo = std::min(zlo, q.dZ), zhi = std::max(zhi, q.dZ), xlo = std::min(xlo, q.dX), xhi = std::max(xhi, q.dX);
+        stationary = zhi - zlo < tol * window && xhi - xlo < tol * window;
       }
       if (rank == 0 && orbit.size() % 50 == 1)
         std::fprintf(stderr, "W = %g R: t = %.4g  dZ = %.4f (%.4f W)  dX = %.4f\n", W, sim.time(), orbit.back().dZ,
