@@ -78,71 +78,69 @@ TEST_CASE("A capsule 0.1R from a wall stays stable for 20 strain units", "[solve
   CHECK(tr.x.back() > -0.05);
 }
 
-TEST_CASE("A periodic box between two walls: images across the boundary, and the unbounded gap as the box grows",
-          "[solver][walls]") {
-  auto velocities = [](const std::string& domain, double z2) {
-    const std::string text = domain +
-                             "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.05, 0.0, -1.4]\n"
-                             "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.05, 0.0, " +
-                             std::to_string(z2) + "]\n[numerics]\np = 6\n";
-    const scene::Scene s = scene::parse_scene(text, "periodic.toml");
+namespace {
+// Velocities of a two-cell scene (cells(z2): the [[cell]] and [numerics] text with the second cell at
+// z = z2; deform: the shapes given loads) in a box 6 x 8, the same with the second cell a box
+// length further, a box 80 x 80 and the unbounded gap: the largest differences, relative scale m.
+struct BoxComparison {
+  double shifted = 0, m = 0, big = 0, small = 0;
+};
+template <class Cells, class Deform>
+BoxComparison compare_boxes(Cells&& cells, Deform&& deform) {
+  auto velocities = [&](const std::string& domain, double z2) {
+    const scene::Scene s = scene::parse_scene(domain + cells(z2), "periodic.toml");
     scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
-    // a deformed start so that the membranes carry loads
     std::vector<sh::ShVector> x = m.initial;
-    for (auto& c : x) c = surface::shapes::smoothly_deformed(c, 0.05);
+    deform(x);
     return m.model->velocity(x);
   };
-  const std::string box = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [6.0, 8.0]\n";
-  // the second cell one box length further: the same suspension
+  const std::string walls2 = "[domain]\nwalls = \"two\"\ngap = 3.0\n";
+  const std::string box = walls2 + "lateral = \"periodic\"\nbox = [6.0, 8.0]\n";
   const auto a = velocities(box, 1.4), b = velocities(box, 1.4 - 8.0);
-  double d = 0, m = 0;
-  for (std::size_t i = 0; i < 2; ++i)
-    for (int c = 0; c < 3; ++c) d = std::max(d, (a[i][c].c - b[i][c].c).cwiseAbs().maxCoeff()), m = std::max(m, a[i][c].c.cwiseAbs().maxCoeff());
-  INFO("largest difference " << d << " of " << m);
-  CHECK(d < 1e-9 * m);
-  // a large box approaches the unbounded gap, a small one does not
-  const auto big = velocities("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [80.0, 80.0]\n", 1.4);
-  const auto free = velocities("[domain]\nwalls = \"two\"\ngap = 3.0\n", 1.4);
-  double db = 0, ds = 0;
+  const auto big = velocities(walls2 + "lateral = \"periodic\"\nbox = [80.0, 80.0]\n", 1.4);
+  const auto free = velocities(walls2, 1.4);
+  BoxComparison r;
   for (std::size_t i = 0; i < 2; ++i)
     for (int c = 0; c < 3; ++c) {
-      db = std::max(db, (big[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
-      ds = std::max(ds, (a[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
+      r.shifted = std::max(r.shifted, (a[i][c].c - b[i][c].c).cwiseAbs().maxCoeff());
+      r.m = std::max(r.m, a[i][c].c.cwiseAbs().maxCoeff());
+      r.big = std::max(r.big, (big[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
+      r.small = std::max(r.small, (a[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
     }
-  INFO("box 80 x 80: " << db << ", box 6 x 8: " << ds << " from the unbounded gap");
-  CHECK(db < 1e-3 * m);
-  CHECK(ds > 10 * db);
+  return r;
+}
+}  // namespace
+
+TEST_CASE("A periodic box between two walls: images across the boundary, and the unbounded gap as the box grows",
+          "[solver][walls]") {
+  const BoxComparison r = compare_boxes(
+      [](double z2) {
+        return "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.05, 0.0, -1.4]\n"
+               "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.05, 0.0, " +
+               std::to_string(z2) + "]\n[numerics]\np = 6\n";
+      },
+      // a deformed start so that the membranes carry loads
+      [](std::vector<sh::ShVector>& x) {
+        for (auto& c : x) c = surface::shapes::smoothly_deformed(c, 0.05);
+      });
+  INFO("shifted " << r.shifted << " of " << r.m << "; box 80 x 80: " << r.big << ", box 6 x 8: " << r.small);
+  CHECK(r.shifted < 1e-9 * r.m);  // the second cell one box length further: the same suspension
+  CHECK(r.big < 1e-3 * r.m);      // a large box approaches the unbounded gap, a small one does not
+  CHECK(r.small > 10 * r.big);
 }
 
 TEST_CASE("A periodic box between two walls with a rigid sphere and a viscous drop: the periodic double layer",
           "[solver][walls]") {
   // the same checks as for capsules, now through GMRES with the periodic stress kernel
-  auto velocities = [](const std::string& domain, double z2) {
-    const std::string text = domain +
-                             "[[cell]]\nmodel = \"rigid\"\ncenter = [-0.05, 0.0, -1.4]\n"
-                             "[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 5.0\ncenter = [0.05, 0.0, " +
-                             std::to_string(z2) + "]\n[numerics]\np = 4\ngmres_rtol = 1e-9\n";
-    const scene::Scene s = scene::parse_scene(text, "periodic-dl.toml");
-    scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
-    std::vector<sh::ShVector> x = m.initial;
-    x[1] = surface::shapes::smoothly_deformed(x[1], 0.05);  // a deformed drop carries a load
-    return m.model->velocity(x);
-  };
-  const std::string box = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [6.0, 8.0]\n";
-  const auto a = velocities(box, 1.4), b = velocities(box, 1.4 - 8.0);
-  const auto big = velocities("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [80.0, 80.0]\n", 1.4);
-  const auto free = velocities("[domain]\nwalls = \"two\"\ngap = 3.0\n", 1.4);
-  double d = 0, m = 0, db = 0, ds = 0;
-  for (std::size_t i = 0; i < 2; ++i)
-    for (int c = 0; c < 3; ++c) {
-      d = std::max(d, (a[i][c].c - b[i][c].c).cwiseAbs().maxCoeff());
-      m = std::max(m, a[i][c].c.cwiseAbs().maxCoeff());
-      db = std::max(db, (big[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
-      ds = std::max(ds, (a[i][c].c - free[i][c].c).cwiseAbs().maxCoeff());
-    }
-  INFO("shifted by a box length: " << d << " of " << m << "; box 80 x 80: " << db << ", box 6 x 8: " << ds
-                                   << " from the unbounded gap");
-  CHECK(d < 1e-7 * m);  // GMRES tolerance 1e-9
-  CHECK(db < 1e-3 * m);
-  CHECK(ds > 10 * db);
+  const BoxComparison r = compare_boxes(
+      [](double z2) {
+        return "[[cell]]\nmodel = \"rigid\"\ncenter = [-0.05, 0.0, -1.4]\n"
+               "[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 5.0\ncenter = [0.05, 0.0, " +
+               std::to_string(z2) + "]\n[numerics]\np = 4\ngmres_rtol = 1e-9\n";
+      },
+      [](std::vector<sh::ShVector>& x) { x[1] = surface::shapes::smoothly_deformed(x[1], 0.05); });  // a loaded drop
+  INFO("shifted " << r.shifted << " of " << r.m << "; box 80 x 80: " << r.big << ", box 6 x 8: " << r.small);
+  CHECK(r.shifted < 1e-7 * r.m);  // GMRES tolerance 1e-9
+  CHECK(r.big < 1e-3 * r.m);
+  CHECK(r.small > 10 * r.big);
 }
