@@ -19,4 +19,7 @@ int check(const Args& args);
 int run(const Args& args);
 int pair(const Args& args);
 
+// The --help text of a subcommand, or nullptr for an unknown one.
+const char* command_help(const std::string& command);
+
 }  // namespace bics::app

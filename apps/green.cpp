@@ -20,7 +20,7 @@ namespace bics::app {
 namespace {
 const char* green_usage =
     "usage: bics green --walls none|one|two [--wall X] [--side 1|-1] [--gap W] --source x,y,z --target x,y,z "
-    "[--regular] [--stress] [--exact|--fast [--tol T]]";
+    "[--regular] [--stress] [--exact|--fast [--tol T]] [--periodic Ly,Lz]";
 
 Eigen::Vector3d parse_point(const std::string& key, const std::string& v) {
   std::stringstream ss(v);

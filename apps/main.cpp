@@ -36,7 +36,9 @@ const char* usage =
     "        [--exact|--fast [--tol T]] [--periodic Ly,Lz]\n"
     "                           print the domain's Green's function (3x3)\n"
     "  version                  print the version\n"
-    "  help                     this text\n";
+    "  help                     this text\n"
+    "\n"
+    "bics COMMAND --help describes a command's options and outputs.\n";
 }
 
 int main(int argc, char** argv) {
@@ -53,6 +55,13 @@ int main(int argc, char** argv) {
     }
     const std::string cmd = args[0];
     args.erase(args.begin());
+    for (const auto& a : args)
+      if (a == "--help") {
+        const char* text = bics::app::command_help(cmd);
+        if (!text) break;  // an unknown command is reported below
+        if (root) std::fputs(text, stdout);
+        return 0;
+      }
     if (cmd == "version" || cmd == "--version") {
       if (root) std::printf("bics %s\n", bics::version);
       return 0;

@@ -100,7 +100,14 @@ int run(const Args& args) {
     else if (a == "--resume") resume = true;
     else if (a == "--max-steps") {
       require(i + 1 < args.size(), "--max-steps needs a number; " + usage);
-      max_steps = std::stol(args[++i]);
+      const std::string& v = args[++i];
+      std::size_t n = 0;
+      try {
+        max_steps = std::stol(v, &n);
+      } catch (const std::exception&) {
+        n = 0;
+      }
+      require(n == v.size() && n > 0 && max_steps >= 0, "--max-steps takes a whole number >= 0 (got '" + v + "')");
     } else if (a.rfind("--", 0) == 0) throw Error("bics run: unknown option '" + a + "'; " + usage);
     else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
     else if (scene_path.empty()) scene_path = a;

@@ -114,3 +114,10 @@ set_tests_properties("cli:pair-rigid-no-ca" PROPERTIES ENVIRONMENT "${BICS_TEST_
 add_test(NAME "cli:pair-bad-model" COMMAND bics pair --model blob)
 set_tests_properties("cli:pair-bad-model" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "--model must be capsule, rbc or rigid")
+foreach(cmd run check pair accuracy green)
+  add_test(NAME "cli:help-${cmd}" COMMAND bics ${cmd} --help)
+  set_tests_properties("cli:help-${cmd}" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" PASS_REGULAR_EXPRESSION "usage: bics ${cmd}")
+endforeach()
+add_test(NAME "cli:run-bad-max-steps" COMMAND bics run ${PROJECT_SOURCE_DIR}/data/scenes/default.toml -o run-bad-max-steps --max-steps ten)
+set_tests_properties("cli:run-bad-max-steps" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "--max-steps takes a whole number")

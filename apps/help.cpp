@@ -1,0 +1,96 @@
+// bics COMMAND --help: what each subcommand does, its options with defaults, and what it writes.
+#include <cstring>
+
+#include "commands.hpp"
+
+namespace bics::app {
+
+namespace {
+struct CommandHelp {
+  const char* name;
+  const char* text;
+};
+
+const CommandHelp helps[] = {
+    {"run",
+     "usage: bics run SCENE [-o DIR] [--overwrite | --resume] [--max-steps N] [PETSc options]\n"
+     "\n"
+     "Runs the scene SCENE (TOML, docs/user-guide.md) and writes into DIR (default out/<scene name>):\n"
+     "summary.json, diagnostics.csv, run.h5 + run.xmf (surfaces for ParaView) and checkpoints.\n"
+     "\n"
+     "  -o DIR          output directory\n"
+     "  --overwrite     replace the outputs of an earlier run in DIR\n"
+     "  --resume        continue from DIR's last checkpoint (also on another number of ranks)\n"
+     "  --max-steps N   stop after N steps (a checkpoint is written; --resume goes on)\n"
+     "\n"
+     "Cells are shared among MPI ranks: mpirun -n 2 bics run SCENE. PETSc options such as\n"
+     "-log_view (time by stage) and -ksp_monitor (GMRES residuals) follow the arguments.\n"},
+    {"check",
+     "usage: bics check SCENE\n"
+     "\n"
+     "Parses and validates SCENE, prints the resolved parameters, the dimensionless groups and the\n"
+     "effects the run would compute. Writes nothing; exit status 0 for a valid scene, 1 otherwise.\n"},
+    {"pair",
+     "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D]\n"
+     "                 [--ca CA] [--bending KB] [--p P] [--integrator rk4|heun] [--dt DT]\n"
+     "                 [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]\n"
+     "\n"
+     "The pair interaction between two walls: for each gap W two cells start on the mid-plane at\n"
+     "(-D, 0, -F W/2) and (D, 0, F W/2) in shear along z and run until dZ and dX both vary by less\n"
+     "than V x T over the last T strain units (stationary), or until the time limit.\n"
+     "\n"
+     "  -o DIR            output directory (default out/pair): pair.csv, orbit-W<W>.csv;\n"
+     "                    gaps already in pair.csv are skipped, so a study can be continued\n"
+     "  --model M         capsule (reduced volume 0.98, default), rbc (0.64) or rigid spheres\n"
+     "  --gaps LIST       W/R values (default 2.9,3.5,4,5,6)\n"
+     "  --dz0 F           initial dZ in units of W (default 1.2)\n"
+     "  --dx0 D           initial half offset normal to the walls, in R (default 0.05)\n"
+     "  --ca CA           capillary number in G_s units, neo-Hookean (default 0.15)\n"
+     "  --bending KB      reduced bending modulus (default 0 for capsules, 2.4e-3 for RBCs)\n"
+     "  --p P             spherical-harmonic order (default 6; rbc needs at least 6)\n"
+     "  --integrator I    rk4 (default) or heun, fixed step\n"
+     "  --dt DT           time step in strain units (default 0.02)\n"
+     "  --gmres-rtol E    GMRES tolerance for rigid spheres (default 1e-10)\n"
+     "  --t-max T         strain units before a gap is reported as not stationary (default 200)\n"
+     "  --window T        stationarity window in strain units (default 5)\n"
+     "  --tol V           stationarity tolerance in R per strain unit (default 1e-3)\n"
+     "  --box Ly,Lz       periodic box instead of an unbounded gap (dZ by minimum image)\n"
+     "\n"
+     "Plots: /usr/bin/python3 scripts/plot_pair_study.py DIR\n"},
+    {"accuracy",
+     "usage: bics accuracy STUDY [--csv] [study options]\n"
+     "\n"
+     "Error-versus-cost tables against exact values or a fine reference, with seconds per\n"
+     "evaluation, so that the cost of each digit is visible. STUDY is one of:\n"
+     "  surface      geometry of spherical-harmonic surfaces versus p\n"
+     "  membrane     membrane loads versus p\n"
+     "  quadrature   on-surface and near-surface layer potentials versus p\n"
+     "  capsule      a capsule in shear versus p and dt, seconds per step\n"
+     "  green        the fast two-wall Green's function versus tolerance: table size, build\n"
+     "               time, ns per tensor next to the free-space Stokeslet, measured error\n"
+     "               (options --pairs N, --gap W, --tolmin T)\n"
+     "  --csv        machine-readable output (same columns as the table)\n"},
+    {"green",
+     "usage: bics green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--side 1|-1]\n"
+     "                  [--gap W] [--regular] [--stress] [--exact | --fast [--tol T]] [--periodic Ly,Lz]\n"
+     "\n"
+     "Prints the Green's function G (3x3, row = velocity component, column = force component,\n"
+     "u = G F / (8 pi mu)) of the domain: free space, one wall at x = X (fluid on --side), or two\n"
+     "walls at x = -W/2 and W/2.\n"
+     "\n"
+     "  --regular        G minus the free-space Stokeslet (finite at coincident points)\n"
+     "  --stress         the stress kernel T_ijk instead of G\n"
+     "  --exact          two walls by adaptive Hankel quadrature (the reference)\n"
+     "  --fast [--tol T] two walls from the tabulated evaluator (default, T = 1e-6)\n"
+     "  --periodic Ly,Lz two walls, laterally periodic box\n"},
+    {"version", "usage: bics version\n\nPrints the version.\n"},
+};
+}  // namespace
+
+const char* command_help(const std::string& command) {
+  for (const auto& h : helps)
+    if (command == h.name) return h.text;
+  return nullptr;
+}
+
+}  // namespace bics::app
