@@ -20,6 +20,8 @@
 
 #include "bics/diagnostics/shape.hpp"
 #include "bics/io/checkpoint.hpp"
+#include "bics/surface/closest_point.hpp"
+#include "bics/surface/shapes.hpp"
 #include "bics/io/surface_output.hpp"
 #include "bics/scene/build.hpp"
 #include "bics/util/error.hpp"
@@ -179,7 +181,7 @@ int run(const Args& args) {
           out << ",cell" << i << "_" << q;
       if (stresslets)
         for (std::size_t i = 1; i <= ncells; ++i) out << ",cell" << i << "_Sxx,cell" << i << "_Sxz";
-      if (ncells == 2) out << ",dX,dY,dZ";
+      if (ncells == 2) out << ",dX,dY,dZ,gap";
       out << "\n";
     }
     for (const auto& l : keep) out << l << "\n";
@@ -203,6 +205,20 @@ int run(const Args& args) {
     return gather_rows(rows, comm);
   };
   auto write_row = [&](const std::vector<CellRow>& now, const std::vector<CellRow>& before, double dt_last) {
+    // two cells: the smallest distance between their surfaces (nearest images in a periodic box)
+    double gap = 0.0;
+    if (ncells == 2) {
+      const std::vector<sh::ShVector> both = gather_shapes(sim.shapes(), p, comm);
+      if (rank == 0) {
+        Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // moves cell 1 to its image nearest cell 2
+        if (s.lateral == "periodic")
+          shift = {0.0, s.box_y * std::round((now[1].y - now[0].y) / s.box_y), s.box_z * std::round((now[1].z - now[0].z) / s.box_z)};
+        const sh::ShVector a = shift.squaredNorm() > 0
+                                   ? surface::shapes::mapped(both[0], [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(x + shift); })
+                                   : both[0];
+        gap = surface::min_signed_distance(a, both[1], 2 * p);
+      }
+    }
     if (rank != 0) return;
     out << sim.time() << "," << sim.steps() << "," << dt_last << "," << rm.model->last_iterations();
     for (std::size_t i = 0; i < now.size(); ++i) {
@@ -219,7 +235,7 @@ int run(const Args& args) {
       // the minimum image in a periodic box
       double dy = now[1].y - now[0].y, dz = now[1].z - now[0].z;
       if (s.lateral == "periodic") dy -= s.box_y * std::round(dy / s.box_y), dz -= s.box_z * std::round(dz / s.box_z);
-      out << "," << 0.5 * (now[1].x - now[0].x) << "," << dy << "," << dz;
+      out << "," << 0.5 * (now[1].x - now[0].x) << "," << dy << "," << dz << "," << gap;
     }
     out << "\n";
     out.flush();

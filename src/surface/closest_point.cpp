@@ -84,3 +84,60 @@ ClosestPoint closest_point(const sh::ShVector& x, const Eigen::Vector3d& t, doub
 }
 
 }  // namespace bics::surface
+
+namespace bics::surface {
+
+double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q) {
+  const sh::ShTransform ta(q), tb(b[0].p);
+  const sh::GridVector xa = ta.synthesize(sh::resample(a, q));
+  const sh::GridVector xb = tb.synthesize(b);
+  const sh::ShVector b_rot = rotate_for_closest_point(b);
+  const Eigen::Index na = xa[0].size(), nb = xb[0].size();
+  // the sample of a nearest to b
+  double best = 1e300;
+  Eigen::Index k_best = -1;
+  ClosestPoint c_best{};
+  for (Eigen::Index k = 0; k < na; ++k) {
+    const Eigen::Vector3d t(xa[0](k), xa[1](k), xa[2](k));
+    Eigen::Index nearest = 0;
+    double d2 = 1e300;
+    for (Eigen::Index j = 0; j < nb; ++j) {
+      const double d = (Eigen::Vector3d(xb[0](j), xb[1](j), xb[2](j)) - t).squaredNorm();
+      if (d < d2) d2 = d, nearest = j;
+    }
+    // only points near b matter; far from b, Newton may stop at a point that is not the closest
+    // and give the wrong sign
+    if (std::sqrt(d2) > best + 0.5) continue;
+    const int i = int(nearest) / tb.grid().nlon(), m = int(nearest) % tb.grid().nlon();
+    const ClosestPoint cp = closest_point(b, t, tb.grid().theta(i), tb.grid().phi(m), &b_rot);
+    if (cp.converged && cp.distance < best) best = cp.distance, k_best = k, c_best = cp;
+  }
+  if (k_best < 0) return best;
+  // refined by a pattern search over a's parameters around that sample, in the frame where a's
+  // parametrization is regular there (a itself, or a turned a quarter about y near its poles)
+  double th = ta.grid().theta(int(k_best) / ta.grid().nlon()), ph = ta.grid().phi(int(k_best) % ta.grid().nlon());
+  const bool polar = std::sin(th) < std::sin(0.6);
+  const sh::ShVector a_rot = polar ? rotate_for_closest_point(a) : sh::ShVector{};
+  const sh::ShVector& fa = polar ? a_rot : a;
+  if (polar) {
+    const Eigen::Vector3d u(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+    sh::to_spherical(quarter_turn().transpose() * u, th, ph);
+  }
+  double h = pi / (q + 1);  // the sample spacing
+  for (int it = 0; it < 200 && h > 1e-8; ++it) {
+    double t_next = th, p_next = ph;
+    ClosestPoint c_next = c_best;
+    for (int i = -2; i <= 2; ++i)
+      for (int j = -2; j <= 2; ++j) {
+        if (i == 0 && j == 0) continue;
+        const double t1 = th + 0.5 * i * h, p1 = ph + 0.5 * j * h;
+        const ClosestPoint cp = closest_point(b, sh::evaluate(fa, t1, p1), c_best.theta, c_best.phi, &b_rot);
+        if (cp.converged && cp.distance < c_next.distance) t_next = t1, p_next = p1, c_next = cp;
+      }
+    if (c_next.distance < c_best.distance) th = t_next, ph = p_next, c_best = c_next;
+    else h *= 0.3;
+  }
+  return c_best.distance;
+}
+
+}  // namespace bics::surface

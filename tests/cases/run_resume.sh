@@ -33,7 +33,10 @@ fail() { echo "FAILED: $*"; exit 1; }
 for f in summary.json diagnostics.csv; do [ -s "full/$f" ] || fail "full/$f missing"; done
 [ "$(ls full/checkpoint-*.h5 | wc -l)" -eq 2 ] || fail "the last two checkpoints are kept"
 [ "$(wc -l < full/diagnostics.csv)" -eq 8 ] || fail "diagnostics.csv has a header and 7 rows (t = 0 ... 0.3)"
-head -1 full/diagnostics.csv | grep -q ",dX,dY,dZ$" || fail "a two-cell run writes dX, dY, dZ"
+head -1 full/diagnostics.csv | grep -q ",dX,dY,dZ,gap$" || fail "a two-cell run writes dX, dY, dZ and the gap"
+# the cells start 0.62715 apart (a unit sphere and the capsule's prolate spheroid, semi-axes
+# 0.90406, 1.19904, pointing at it: found by a search along the meridian) and approach
+awk -F, 'NR == 2 && ($NF < 0.62705 || $NF > 0.62725) { exit 1 } NR > 2 && !($NF > 0.4 && $NF < 0.6272) { exit 1 }' full/diagnostics.csv || fail "the gap of the two cells is in the last column"
 grep -q '"cells"' full/summary.json || fail "summary.json lists the cells"
 for f in run.h5 run.xmf; do [ -s "full/$f" ] || fail "full/$f missing"; done
 [ "$(grep -c '<Time Value=' full/run.xmf)" -eq 4 ] || fail "run.xmf lists the frames t = 0, 0.1, 0.2, 0.3"

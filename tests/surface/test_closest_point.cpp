@@ -40,3 +40,30 @@ TEST_CASE("Closest point on a surface: foot of the normal, poles included", "[su
   CHECK(worst_perp < 1e-10);      // t - x* is along the normal
   CHECK(worst_dist < 1e-12);      // and no sampled surface point is closer
 }
+
+TEST_CASE("Gap between two surfaces: exact for spheres, overlaps negative, a capsule's gap symmetric", "[surface]") {
+  const int p = 8;
+  const sh::ShVector b = surface::shapes::sphere(p);
+  // unit spheres along a direction off every grid axis, and along the pole of both
+  for (const Eigen::Vector3d& dir : {Eigen::Vector3d(0.7, 0.3, 0.648).normalized(), Eigen::Vector3d(0, 0, 1)}) {
+    for (const double gap : {0.3, 0.05, 0.01}) {
+      const sh::ShVector a = surface::shapes::sphere(p, 1.0, (2.0 + gap) * dir);
+      for (const int q : {p, 2 * p}) {
+        INFO("direction " << dir.transpose() << ", gap " << gap << ", q = " << q);
+        CHECK(surface::min_signed_distance(a, b, q) == Approx(gap).margin(1e-9));
+      }
+    }
+    // overlapping spheres: the deepest point of a in b lies 0.2 inside
+    const sh::ShVector c = surface::shapes::sphere(p, 1.0, 1.8 * dir);
+    CHECK(surface::min_signed_distance(c, b, p) == Approx(-0.2).margin(1e-9));
+  }
+  // between two deformed shapes the gap does not depend on which is sampled
+  const sh::ShVector e = surface::shapes::rbc_reference(p);
+  const sh::ShVector f = surface::shapes::mapped(e, [](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(x.z() + 0.1, x.y() + 0.05, -x.x() + 1.9);  // turned a quarter about y, moved
+  });
+  const double g1 = surface::min_signed_distance(e, f, 2 * p), g2 = surface::min_signed_distance(f, e, 2 * p);
+  INFO("RBC gap " << g1 << ", " << g2);
+  CHECK(g1 > 0);
+  CHECK(g1 == Approx(g2).margin(1e-8));
+}

@@ -20,6 +20,12 @@ struct ClosestPoint {
 ClosestPoint closest_point(const sh::ShVector& x, const Eigen::Vector3d& t, double theta0, double phi0,
                            const sh::ShVector* rotated = nullptr);
 
+/// The smallest signed distance from surface a to surface b: the gap between two cells (< 0: a
+/// reaches into b). a is sampled on the grid of order q (a[0].p or more: fine enough to land
+/// in the basin of the closest pair of points), the best sample refined by a pattern search
+/// over a's parameters to about 1e-12.
+double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q);
+
 /// The coefficients of x(Ry(pi/2) y) used by closest_point near the poles.
 sh::ShVector rotate_for_closest_point(const sh::ShVector& x);
 
