@@ -151,7 +151,9 @@ int pair(const Args& args) {
     sc << "[numerics]\np = " << p << "\nupsample = 2\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\ngmres_rtol = " << gmres_rtol << "\nt_end = " << t_max << "\n";
     const scene::Scene s = scene::parse_scene(sc.str(), "pair W = " + std::to_string(W));
     scene::RunModel m = scene::build(s, comm);
-    solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s));
+    solver::SimulationOptions sim_options = scene::simulation_options(s);
+    sim_options.first_cell = m.first;
+    solver::Simulation sim(*m.model, m.initial, sim_options);
     const sh::ShTransform tp(p);
     auto centroids = [&]() {
       std::vector<double> local;

@@ -134,7 +134,9 @@ int run(const Args& args) {
   PetscLogDefaultBegin();
   std::unique_ptr<log::StageScope> setup_stage = std::make_unique<log::StageScope>(log::stage("Setup"));
   scene::RunModel rm = scene::build(s, comm);
-  solver::Simulation sim(*rm.model, rm.initial, scene::simulation_options(s), rm.linear.get());
+  solver::SimulationOptions sim_options = scene::simulation_options(s);
+  sim_options.first_cell = rm.first;
+  solver::Simulation sim(*rm.model, rm.initial, sim_options, rm.linear.get());
   const int p = s.numerics.p;
   const std::size_t ncells = s.cells.size();
   if (resume) {

@@ -7,7 +7,9 @@ the last WINDOW strain units, and its mirror symmetry about the flow direction (
 mismatch, over mirror lines y = const, between the pattern and its reflection, cells matched by
 nearest images).
 
-usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T]"""
+A run still going (or stopped) has no summary.json yet: give its box with --box Ly,Lz.
+
+usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T] [--box Ly,Lz]"""
 import argparse
 import csv
 import itertools
@@ -25,13 +27,23 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("dir")
     ap.add_argument("--window", type=float, default=10.0, help="strain units over which the pattern's motion is measured")
+    ap.add_argument("--box", help="Ly,Lz of the periodic box, for a run without summary.json (unfinished)")
     a = ap.parse_args()
-    with open(os.path.join(a.dir, "summary.json")) as f:
-        summary = json.load(f)
-    m = re.search(r"box L_y x L_z = ([0-9.eE+-]+) x ([0-9.eE+-]+)", summary["resolved"])
-    if not m:
-        raise SystemExit(f"{a.dir}: not a run in a periodic box (no box in summary.json)")
-    Ly, Lz = float(m.group(1)), float(m.group(2))
+    if a.box:
+        try:
+            Ly, Lz = (float(v) for v in a.box.split(","))
+        except ValueError:
+            raise SystemExit(f"--box takes two comma-separated numbers such as 18,25 (got '{a.box}')")
+    else:
+        summary_path = os.path.join(a.dir, "summary.json")
+        if not os.path.exists(summary_path):
+            raise SystemExit(f"{summary_path} is missing (the run has not finished): give the box with --box Ly,Lz")
+        with open(summary_path) as f:
+            summary = json.load(f)
+        m = re.search(r"box L_y x L_z = ([0-9.eE+-]+) x ([0-9.eE+-]+)", summary["resolved"])
+        if not m:
+            raise SystemExit(f"{a.dir}: not a run in a periodic box (no box in summary.json)")
+        Ly, Lz = float(m.group(1)), float(m.group(2))
     with open(os.path.join(a.dir, "diagnostics.csv")) as f:
         rows = list(csv.DictReader(f))
     if len(rows) < 2:

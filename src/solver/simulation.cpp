@@ -86,7 +86,7 @@ void Simulation::check_conservation() {
       const double Vnew = surface::Surface(tp_, x_[i]).volume();
       std::ostringstream msg;
       msg.precision(3);
-      msg << "t = " << t_ << ": cell " << i << " volume corrected, error " << std::scientific << V / V0_[i] - 1 << " -> "
+      msg << "t = " << t_ << ": cell " << o_.first_cell + int(i) + 1 << " volume corrected, error " << std::scientific << V / V0_[i] - 1 << " -> "
           << Vnew / V0_[i] - 1 << " (normal shift " << h << ")";
       log_.push_back(msg.str());
       drift_[i].corrected = true;
@@ -96,7 +96,7 @@ void Simulation::check_conservation() {
     drift_[i].volume_error = V / V0_[i] - 1;
     if (std::abs(drift_[i].volume_error) > o_.volume_error_limit)
       throw Error("the run went unstable at t = " + std::to_string(t_) + " (step " + std::to_string(steps_) + "): cell " +
-                  std::to_string(i) + " changed its volume by " + std::to_string(100 * drift_[i].volume_error) +
+                  std::to_string(o_.first_cell + int(i) + 1) + " changed its volume by " + std::to_string(100 * drift_[i].volume_error) +
                   "%; the step is beyond the explicit stability limit of the membrane (stiff for large area moduli C "
                   "and small Ca): reduce dt or use the adaptive integrator");
     drift_[i].area_error = s.area() / A0_[i] - 1;

@@ -21,6 +21,7 @@ struct SimulationOptions {
   double volume_correction_above = 0;   // > 0: correct a cell whose |dV/V0| exceeds this
   std::function<double(int, int)> filter;  // optional filter sigma(l, p) applied after every step
   double volume_error_limit = 0.05;     // |dV/V0| beyond this stops the run as unstable
+  int first_cell = 0;                   // global index of this rank's first cell (messages count cells from 1)
 };
 
 /// Conservation record of one cell after a step.
