@@ -6,6 +6,7 @@
 
 #include "bics/diagnostics/shape.hpp"
 #include "bics/scene/build.hpp"
+#include "bics/surface/closest_point.hpp"
 #include "bics/surface/surface.hpp"
 
 using namespace bics;
@@ -106,4 +107,54 @@ TEST_CASE("A drop on the mid-plane between two walls: Shapira and Haber's confin
     // the wall's share of D, against the theory's (a/W)^3 term: higher orders in a/W remain
     CHECK((r.D_last - DT) / (Dsh - DT) == Approx(1.0).margin(0.06));  // measured 0.964, 0.991
   }
+}
+
+TEST_CASE("Two capsules crossing in shear at a minimum gap of 0.06 R", "[solver][hard]") {
+  // spherical neo-Hookean capsules offset by 2 x 0.04 R across the streamlines: cell 1 (above)
+  // overtakes cell 2 and the two flatten against each other while passing, closest (0.0585 R)
+  // just after their centres pass; the near-singular quadrature carries both cells through.
+  // Closer gaps need stiffer capsules: at Ca = 0.02 (offset 2 x 0.08) the gap falls to 0.059 R
+  // with adaptive steps of 1e-3 to 4e-3 and a volume error near 9e-4 (docs/validation.md).
+  const std::string text = "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.05\n"
+                           "center = [0.04, 0.0, -1.25]\n"
+                           "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.05\n"
+                           "center = [-0.04, 0.0, 1.25]\n"
+                           "[numerics]\np = 8\nupsample = 2\nintegrator = \"adaptive\"\ntolerance = 1e-4\ndt = 0.02\n";
+  const scene::Scene s = scene::parse_scene(text, "crossing.toml");
+  scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
+  solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s));
+  const sh::ShTransform tp(s.numerics.p);
+  double gap_min = 1e300, t_gap_min = 0, volume_error = 0, energy_max = 0;
+  bool finite = true;
+  auto energy = [&]() {
+    double e = 0;
+    for (std::size_t i = 0; i < 2; ++i) e += m.model->cell(i).membrane->energy(sim.shapes()[i]);
+    return e;
+  };
+  auto centroid = [&](std::size_t i) { return surface::Surface(tp, sim.shapes()[i]).centroid(); };
+  const double t_end = 10.0;
+  while (sim.time() < t_end - 1e-9 && finite) {
+    sim.step(t_end);
+    const double g = surface::min_signed_distance(sim.shapes()[0], sim.shapes()[1], 2 * s.numerics.p);
+    if (g < gap_min) gap_min = g, t_gap_min = sim.time();
+    for (std::size_t i = 0; i < 2; ++i) {
+      finite = finite && std::isfinite(surface::Surface(tp, sim.shapes()[i]).volume());
+      volume_error = std::max(volume_error, std::abs(sim.drift()[i].volume_error));
+    }
+    energy_max = std::max(energy_max, energy());
+  }
+  const Eigen::Vector3d d = centroid(1) - centroid(0);
+  const double energy_end = energy(), gap_end = surface::min_signed_distance(sim.shapes()[0], sim.shapes()[1], 2 * s.numerics.p);
+  INFO("minimum gap " << gap_min << " at t = " << t_gap_min << ", volume error " << volume_error << ", energy max "
+                      << energy_max << ", at the end " << energy_end << ", dZ " << d.z() << ", dX " << d.x() << ", gap "
+                      << gap_end);
+  CHECK(finite);
+  CHECK(sim.time() > t_end - 1e-9);
+  CHECK(gap_min < 0.06);  // the near-contact case is reached (measured 0.0585)
+  CHECK(gap_min > 0.0);   // and the surfaces never touch
+  CHECK(volume_error < 1e-3);
+  CHECK(d.z() < -2.0);      // cell 2 has passed cell 1 and moves away upstream
+  CHECK(gap_end > 0.5);
+  CHECK(-d.x() > 2 * 0.04);  // the crossing leaves the cells further apart across the streamlines
+  CHECK(energy_max < 4.0 * energy_end);  // the compression while passing stays of the order of the steady deformation
 }
