@@ -33,11 +33,12 @@ const CommandHelp helps[] = {
     {"pair",
      "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D]\n"
      "                 [--ca CA] [--bending KB] [--p P] [--integrator rk4|heun] [--dt DT]\n"
-     "                 [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]\n"
+     "                 [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--dx-rel X] [--box Ly,Lz]\n"
      "\n"
      "The pair interaction between two walls: for each gap W two cells start on the mid-plane at\n"
      "(-D, 0, -F W/2) and (D, 0, F W/2) in shear along z and run until dZ and dX both vary by less\n"
-     "than V x T over the last T strain units (stationary), or until the time limit.\n"
+     "than V x T over the last T strain units and dX by less than X |dX| (stationary), or until\n"
+     "the time limit.\n"
      "\n"
      "  -o DIR            output directory (default out/pair): pair.csv, orbit-W<W>.csv;\n"
      "                    gaps already in pair.csv are skipped, so a study can be continued\n"
@@ -54,6 +55,8 @@ const CommandHelp helps[] = {
      "  --t-max T         strain units before a gap is reported as not stationary (default 200)\n"
      "  --window T        stationarity window in strain units (default 5)\n"
      "  --tol V           stationarity tolerance in R per strain unit (default 1e-3)\n"
+     "  --dx-rel X        dX must also stay within X |dX| over the window (default 0.05; 0: only\n"
+     "                    the absolute bound, the rule of the runs in docs/validation.md)\n"
      "  --box Ly,Lz       periodic box instead of an unbounded gap (dZ by minimum image)\n"
      "\n"
      "Plots: /usr/bin/python3 scripts/plot_pair_study.py DIR\n"},

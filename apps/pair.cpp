@@ -1,5 +1,6 @@
 // bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA]
-//           [--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]
+//           [--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--gmres-rtol E] [--t-max T] [--window T] [--tol V]
+//           [--dx-rel X] [--box Ly,Lz]
 //
 // The pair-interaction study between two walls (issue: blood-crystal physics). For each gap W two
 // cells start on the mid-plane: capsules (reduced volume 0.98, neo-Hookean, capillary number CA in
@@ -7,7 +8,8 @@
 // modulus KB, lying flat: axis normal to the walls) or rigid spheres (the control: no migration,
 // no membrane); they start at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in a laterally unbounded
 // gap or a periodic box Ly x Lz (then dZ is the minimum image), and are advanced until the separation is stationary: dZ and dX each
-// varying by less than TOL x WINDOW over the last WINDOW strain units (TOL in R per strain unit), or until T_MAX (then reported as
+// varying by less than TOL x WINDOW over the last WINDOW strain units (TOL in R per strain unit), dX
+// also by less than X |dX| (or 1 % of TOL x WINDOW; X = 0 drops this condition), or until T_MAX (then reported as
 // not stationary). Writes DIR/pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, sign of dX0, strain units, wall
 // seconds, stationary) and DIR/orbit-W<W>.csv (t, dX, dZ, written as it grows) per gap; a gap already in pair.csv is
 // skipped, so an interrupted study continues where it stopped. Plots:
@@ -32,7 +34,7 @@ namespace fs = std::filesystem;
 namespace {
 const char* pair_usage =
     "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
-    "[--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--box Ly,Lz]";
+    "[--bending KB] [--p P] [--integrator rk4|heun] [--dt DT] [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--dx-rel X] [--box Ly,Lz]";
 
 std::vector<double> parse_list(const std::string& key, const std::string& v) {
   std::vector<double> out;
@@ -65,6 +67,7 @@ int pair(const Args& args) {
   std::vector<double> gaps = {2.9, 3.5, 4.0, 5.0, 6.0};
   std::string model = "capsule", integrator = "rk4";
   double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, bending = -1.0, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
+  double dx_rel = 0.05;
   double gmres_rtol = 1e-10;
   bool ca_given = false;
   int p = 6;
@@ -89,6 +92,7 @@ int pair(const Args& args) {
     else if (a == "--t-max") t_max = parse_value(a, value());
     else if (a == "--window") window = parse_value(a, value());
     else if (a == "--tol") tol = parse_value(a, value());
+    else if (a == "--dx-rel") dx_rel = parse_value(a, value());
     else if (a == "--box") box = parse_list(a, value());
     else if (a.rfind("--", 0) == 0 || a == "-h") throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
     else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
@@ -105,6 +109,7 @@ int pair(const Args& args) {
   require(dz0 > 0.5 && dz0 < 10, "--dz0 (the initial dZ in units of W) must lie in (0.5, 10)");
   require(std::abs(dx0) < 0.3, "--dx0 must lie in (-0.3, 0.3) (R)");
   require(window > 0 && t_max > 2 * window, "--t-max must exceed twice --window");
+  require(dx_rel >= 0 && dx_rel < 1, "--dx-rel must lie in [0, 1) (0: dX only needs to stay within tol x window)");
   require(tol > 0, "--tol must be positive");
   require(box.empty() || (box.size() == 2 && box[0] > 0 && box[1] > 0), "--box takes two positive lengths Ly,Lz, e.g. 18,36");
 
@@ -189,13 +194,17 @@ int pair(const Args& args) {
       next += 0.1;
       record();
       if (sim.time() >= 2 * window) {
-        // stationary: over the last window both dZ and dX stay within tol x window (a least-squares
-        // slope alone is also small at the turning point of an overshoot)
+        // stationary: over the last window dZ and dX stay within tol x window (a least-squares slope
+        // alone is also small at the turning point of an overshoot), and dX also within dx_rel of
+        // its size (or 1 % of tol x window): late in a run dZ grows by about 2 dX per strain unit
+        // while migration takes dX down exponentially, slowly at wide gaps, which the absolute
+        // bound alone takes for a fixed point
         double zlo = INFINITY, zhi = -INFINITY, xlo = INFINITY, xhi = -INFINITY;
         for (const Point& q : orbit)
           if (q.t >= sim.time() - window - 1e-9)
             zlo = std::min(zlo, q.dZ), zhi = std::max(zhi, q.dZ), xlo = std::min(xlo, q.dX), xhi = std::max(xhi, q.dX);
-        stationary = zhi - zlo < tol * window && xhi - xlo < tol * window;
+        const double x_bound = dx_rel > 0 ? std::max(dx_rel * std::abs(orbit.back().dX), 1e-2 * tol * window) : tol * window;
+        stationary = zhi - zlo < tol * window && xhi - xlo < std::min(x_bound, tol * window);
       }
       if (rank == 0 && orbit.size() % 50 == 1)
         std::fprintf(stderr, "W = %g R: t = %.4g  dZ = %.4f (%.4f W)  dX = %.4f\n", W, sim.time(), orbit.back().dZ,

@@ -121,3 +121,6 @@ endforeach()
 add_test(NAME "cli:run-bad-max-steps" COMMAND bics run ${PROJECT_SOURCE_DIR}/data/scenes/default.toml -o run-bad-max-steps --max-steps ten)
 set_tests_properties("cli:run-bad-max-steps" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "--max-steps takes a whole number")
+add_test(NAME "cli:pair-bad-dx-rel" COMMAND bics pair --dx-rel 1.5)
+set_tests_properties("cli:pair-bad-dx-rel" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "--dx-rel must lie in")
