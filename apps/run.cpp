@@ -21,7 +21,6 @@
 #include "bics/diagnostics/shape.hpp"
 #include "bics/io/checkpoint.hpp"
 #include "bics/surface/closest_point.hpp"
-#include "bics/surface/shapes.hpp"
 #include "bics/io/surface_output.hpp"
 #include "bics/scene/build.hpp"
 #include "bics/util/error.hpp"
@@ -215,10 +214,7 @@ int run(const Args& args) {
         Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // moves cell 1 to its image nearest cell 2
         if (s.lateral == "periodic")
           shift = {0.0, s.box_y * std::round((now[1].y - now[0].y) / s.box_y), s.box_z * std::round((now[1].z - now[0].z) / s.box_z)};
-        const sh::ShVector a = shift.squaredNorm() > 0
-                                   ? surface::shapes::mapped(both[0], [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(x + shift); })
-                                   : both[0];
-        gap = surface::min_signed_distance(a, both[1], 2 * p);
+        gap = surface::min_signed_distance(both[0], both[1], 2 * p, shift);
       }
     }
     if (rank != 0) return;

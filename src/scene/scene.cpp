@@ -247,7 +247,7 @@ void validate_geometry(const Scene& s) {
       throw Error(where(i) + ": the cell (extent " + fmt(b.sizes().y()) + " x " + fmt(b.sizes().z()) +
                   " in y, z) does not fit in the periodic box " + fmt(s.box_y) + " x " + fmt(s.box_z) + "; enlarge [domain] box");
   }
-  // overlaps: a grid point of one cell inside another (closest point with negative distance); in a
+  // overlaps: one cell reaching into another (a negative smallest signed distance); in a
   // periodic box cell i is first moved by the lattice vector that brings it nearest to cell j
   for (std::size_t i = 0; i < shapes.size(); ++i)
     for (std::size_t j = 0; j < shapes.size(); ++j) {
@@ -258,25 +258,10 @@ void validate_geometry(const Scene& s) {
       }
       const Eigen::AlignedBox3d bi(boxes[i].min() - shift, boxes[i].max() - shift);
       if (i == j || !bi.intersects(boxes[j])) continue;
-      const surface::Surface si(tr, shapes[i]);
-      const sh::ShVector xr = surface::rotate_for_closest_point(shapes[j]);
-      const surface::Surface sj(tr, shapes[j]);
-      for (Eigen::Index k = 0; k < si.position()[0].size(); ++k) {
-        const Eigen::Vector3d t = Eigen::Vector3d(si.position()[0](k), si.position()[1](k), si.position()[2](k)) - shift;
-        if (!boxes[j].contains(t)) continue;
-        Eigen::Index nearest = 0;
-        double best = 1e300;
-        for (Eigen::Index q = 0; q < sj.position()[0].size(); ++q) {
-          const double d = (Eigen::Vector3d(sj.position()[0](q), sj.position()[1](q), sj.position()[2](q)) - t).squaredNorm();
-          if (d < best) best = d, nearest = q;
-        }
-        const int a = int(nearest) / tr.grid().nlon(), b = int(nearest) % tr.grid().nlon();
-        const surface::ClosestPoint cp = surface::closest_point(shapes[j], t, tr.grid().theta(a), tr.grid().phi(b), &xr);
-        if (cp.distance < 0)
-          throw Error(where(i) + ": the cell overlaps cell " + std::to_string(j + 1) + " (line " +
-                      std::to_string(s.cells[j].line) + ")" + (shift.squaredNorm() > 0 ? " across the periodic box boundary" : "") +
-                      "; move the centers further apart");
-      }
+      if (surface::min_signed_distance(shapes[i], shapes[j], tr.order(), -shift) < 0)
+        throw Error(where(i) + ": the cell overlaps cell " + std::to_string(j + 1) + " (line " +
+                    std::to_string(s.cells[j].line) + ")" + (shift.squaredNorm() > 0 ? " across the periodic box boundary" : "") +
+                    "; move the centers further apart");
     }
 }
 

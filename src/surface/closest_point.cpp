@@ -87,7 +87,7 @@ ClosestPoint closest_point(const sh::ShVector& x, const Eigen::Vector3d& t, doub
 
 namespace bics::surface {
 
-double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q) {
+double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q, const Eigen::Vector3d& shift) {
   const sh::ShTransform ta(q), tb(b[0].p);
   const sh::GridVector xa = ta.synthesize(sh::resample(a, q));
   const sh::GridVector xb = tb.synthesize(b);
@@ -98,7 +98,7 @@ double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q) 
   Eigen::Index k_best = -1;
   ClosestPoint c_best{};
   for (Eigen::Index k = 0; k < na; ++k) {
-    const Eigen::Vector3d t(xa[0](k), xa[1](k), xa[2](k));
+    const Eigen::Vector3d t = Eigen::Vector3d(xa[0](k), xa[1](k), xa[2](k)) + shift;
     Eigen::Index nearest = 0;
     double d2 = 1e300;
     for (Eigen::Index j = 0; j < nb; ++j) {
@@ -131,7 +131,7 @@ double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q) 
       for (int j = -2; j <= 2; ++j) {
         if (i == 0 && j == 0) continue;
         const double t1 = th + 0.5 * i * h, p1 = ph + 0.5 * j * h;
-        const ClosestPoint cp = closest_point(b, sh::evaluate(fa, t1, p1), c_best.theta, c_best.phi, &b_rot);
+        const ClosestPoint cp = closest_point(b, sh::evaluate(fa, t1, p1) + shift, c_best.theta, c_best.phi, &b_rot);
         if (cp.converged && cp.distance < c_next.distance) t_next = t1, p_next = p1, c_next = cp;
       }
     if (c_next.distance < c_best.distance) th = t_next, ph = p_next, c_best = c_next;

@@ -24,7 +24,9 @@ ClosestPoint closest_point(const sh::ShVector& x, const Eigen::Vector3d& t, doub
 /// reaches into b). a is sampled on the grid of order q (a[0].p or more: fine enough to land
 /// in the basin of the closest pair of points), the best sample refined by a pattern search
 /// over a's parameters to about 1e-12.
-double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q);
+/// shift: a is taken moved by it (a periodic image).
+double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q,
+                           const Eigen::Vector3d& shift = Eigen::Vector3d::Zero());
 
 /// The coefficients of x(Ry(pi/2) y) used by closest_point near the poles.
 sh::ShVector rotate_for_closest_point(const sh::ShVector& x);
