@@ -2,7 +2,8 @@
 //
 // What the tabulated two-wall kernel costs and how accurate it is. For requested tolerances
 // 1e-4, 1e-6, 1e-8, 1e-10 (down to --tolmin): the table size and build time, nanoseconds per
-// tensor evaluation (value, as the single layer uses it) next to the free-space Stokeslet's, and
+// tensor evaluation (value, as the single layer uses it) next to the free-space Stokeslet's (pairs
+// within 2.8 W laterally, and pairs 2 ... 5 W apart: ns-per-tensor-far), and
 // the measured maximum relative error of G and of its stress kernel against the exact evaluator
 // over N random pairs in the gap (a third of them laterally far apart, a quarter with the target
 // and a quarter with the source within 0.01 ... 0.05 W of a wall).
@@ -73,13 +74,21 @@ int accuracy_green(const Args& args) {
 
   AccuracyTable table(csv);
   // the free-space Stokeslet for reference
-  std::vector<Eigen::Vector3d> pts(1000);
+  // timing pairs: all pairs among 1000 points in a box W x 2W x 2W, and pairs at lateral distances
+  // 2W ... 5W (where the table is read with its smaller far stencils)
+  std::vector<Eigen::Vector3d> pts(1000), far_a(1000), far_b(1000);
   for (auto& p : pts) p = Eigen::Vector3d(0.9 * W * U(gen), W * L(gen), W * L(gen));
-  auto time_per = [&](auto&& f) {
+  for (std::size_t i = 0; i < far_a.size(); ++i) {
+    const double r = W * (2.0 + 3.0 * u01(gen)), a = 2.0 * M_PI * u01(gen);
+    far_a[i] = Eigen::Vector3d(0.9 * W * U(gen), 0.0, 0.0);
+    far_b[i] = Eigen::Vector3d(0.9 * W * U(gen), r * std::cos(a), r * std::sin(a));
+  }
+  auto time_per = [&](auto&& f, bool far = false) {
     Eigen::Matrix3d acc = Eigen::Matrix3d::Zero();
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < pts.size(); ++i)
-      for (std::size_t j = 1; j <= 100; ++j) acc += f(pts[i], pts[(i + j) % pts.size()]);
+      for (std::size_t j = 1; j <= 100; ++j)
+        acc += far ? f(far_a[(i + j) % far_a.size()], far_b[i]) : f(pts[i], pts[(i + j) % pts.size()]);
     const double s = seconds_since(t0) / (100.0 * double(pts.size()));
     if (!std::isfinite(acc.sum())) throw Error("non-finite kernel values in the timing loop");
     return s;
@@ -108,13 +117,15 @@ int accuracy_green(const Args& args) {
       }
       et = std::max(et, d / m);
     }
-    const double ns = 1e9 * time_per([&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) { return fast.tensor(x, y, true); });
+    const auto G = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) { return fast.tensor(x, y, true); };
+    const double ns = 1e9 * time_per(G), ns_far = 1e9 * time_per(G, true);
     const std::string c = "two-wall-fast";
     const auto* t = fast.table();
     table.add({c, "table-nodes", tol, double(t->nodes()), eg, t->build_seconds()});
     table.add({c, "table-MB", tol, double(t->bytes()) / 1048576.0, eg, t->build_seconds()});
     table.add({c, "ns-per-tensor", tol, ns, eg, ns * 1e-9});
     table.add({c, "ns-per-tensor/free", tol, ns / ns_free, eg, ns * 1e-9});
+    table.add({c, "ns-per-tensor-far", tol, ns_far, eg, ns_far * 1e-9});
     table.add({c, "stress-error", tol, et, et, 0.0});
   }
   return 0;

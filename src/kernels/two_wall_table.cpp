@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 #include "bics/kernels/blake.hpp"
 #include "bics/kernels/two_wall.hpp"
@@ -16,7 +17,7 @@
 namespace bics::kernels {
 
 namespace {
-constexpr double kFormat = 3.0;
+constexpr double kFormat = 4.0;
 // parity of the seven scalars in signed rho (g0..g4, p0, p1)
 constexpr double kParity[7] = {1.0, -1.0, -1.0, 1.0, 1.0, 1.0, -1.0};
 
@@ -93,6 +94,7 @@ TwoWallTable::TwoWallTable(double gap, const Options& opt) : W_(gap), tol_(opt.t
     build(opt.comm);
     if (!opt.cache.empty() && rank == 0) write_cache(opt.cache);
   }
+  far_stencils();
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -124,7 +126,7 @@ void TwoWallTable::build(MPI_Comm comm) {
   MPI_Comm_size(comm, &size);
   std::vector<lm::Bessel> J(nr_);
   for (int is = rank; is < ns_; is += size) {
-    const double xs = std::max(is * hs_, 1e-9 * H);  // a source on the wall: the limit from inside
+    const double xs = is * hs_;
     double* slab = data_.data() + is * per_s;
     for (std::size_t q = 0; q < kq.size(); ++q) {
       const double k = kq[q];
@@ -171,6 +173,16 @@ void TwoWallTable::build(MPI_Comm comm) {
         f[5] = e.p[0];
         f[6] = e.p[1];
       }
+    // the near part holds R - C (edge_blend), which vanishes on the walls x_t = +-W/2 and x_s = -W/2,
+    // so that its interpolation error vanishes there as G does
+    for (int it = 0; it < nt_; ++it)
+      for (int ir = ghost_; ir < std::min(nr_, nr_near_); ++ir) {
+        const WallScalars c = edge_blend((ir - ghost_) * hr_, it * ht_ - 0.5 * H, xs - 0.5 * H, false);
+        double* cell = slab + (std::size_t(it) * nr_ + ir) * 7;
+        for (int m = 0; m < 5; ++m) cell[m] -= c.g[m];
+        cell[5] -= c.p[0];
+        cell[6] -= c.p[1];
+      }
     // ghost layers by parity
     for (int it = 0; it < nt_; ++it) {
       double* row = slab + std::size_t(it) * nr_ * 7;
@@ -197,16 +209,101 @@ void TwoWallTable::build(MPI_Comm comm) {
   compact(far_, r0_far_, nr_);
 }
 
+namespace {
+// out += c s (values, pressure and rho-derivatives; g_x apart)
+void axpy(WallScalars& out, double c, const WallScalars& s) {
+  for (int i = 0; i < 5; ++i) out.g[i] += c * s.g[i], out.g_rho[i] += c * s.g_rho[i];
+  for (int i = 0; i < 2; ++i) out.p[i] += c * s.p[i];
+}
+}  // namespace
+
+WallScalars TwoWallTable::edge_blend(double rho, double a, double b, bool derivatives) const {
+  // G = 0 with the target or the source on a wall, where S and that wall's Blake image cancel, so
+  // R = G - S - (both images) is minus the other wall's image there (closed form). C blends these
+  // edge values of the square (x_t, x_s) in [L, U] x [L, ...] linearly in x_t and x_s (x_s <= 0 here,
+  // so its lower edge only): C = R on the edges x_t = L, x_t = U, x_s = L.
+  const double W = W_, L = -0.5 * W, U = 0.5 * W;
+  auto upper = [&](double xt, double xs, bool d) { return blake_image_scalars(rho, xt, xs, U, -1, d); };
+  auto lower = [&](double xt, double xs, bool d) { return blake_image_scalars(rho, xt, xs, L, 1, d); };
+  const WallScalars Es = upper(a, L, derivatives), EtL = upper(L, b, derivatives), EtU = lower(U, b, derivatives);
+  const WallScalars EsL = upper(L, L, derivatives), EsU = upper(U, L, derivatives);
+  const double phi = (U - b) / W, psiL = (U - a) / W, psiU = (a - L) / W;
+  // C = -[phi Es + psiL (EtL - phi EsL) + psiU (EtU - phi EsU)]
+  WallScalars dL = EtL, dU = EtU;
+  axpy(dL, -phi, EsL);
+  axpy(dU, -phi, EsU);
+  WallScalars c;
+  axpy(c, -phi, Es);
+  axpy(c, -psiL, dL);
+  axpy(c, -psiU, dU);
+  if (derivatives)
+    for (int i = 0; i < 5; ++i) c.g_x[i] = -phi * Es.g_x[i] + (dL.g[i] - dU.g[i]) / W;
+  return c;
+}
+
+WallScalars TwoWallTable::interpolate_far(double rho, double xt, double xs, bool derivatives) const {
+  const int n = rho >= rho_sten4_ ? 4 : rho >= rho_sten6_ ? 6 : sten_;
+  return interpolate(far_, r0_far_, nr_, rho, xt, xs, derivatives, n);
+}
+
+void TwoWallTable::far_stencils() {
+  rho_sten4_ = rho_sten6_ = rho_far_;
+  if (sten_ <= 6) return;
+  // bins of W/4 from rho_mid to rho_far; in each, points with the heights anywhere in the gap, near
+  // one wall, near both (0.01 ... 0.05 W away); a bin passes when the lower stencil's values,
+  // derivatives and pressure differ from the full stencil's by at most tol/8 (values) and tol/4
+  // (derivatives, pressure: the stress kernel) of the largest of G's
+  // (near part: its full-stencil value plus the Hele-Shaw term) at every point
+  const double H = W_, bin = 0.25 * H;
+  const int nbins = int(std::ceil((rho_far_ - rho_mid_) / bin));
+  std::mt19937 gen(12345);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto height = [&](int kind) {
+    if (kind == 0) return H * (u01(gen) - 0.5);
+    const double d = H * (0.01 + 0.04 * u01(gen));
+    return (0.5 * H - d) * (kind == 1 ? 1.0 : -1.0);
+  };
+  auto group_error = [](const auto& a, const auto& b, const auto& ref) {
+    double d = 0, m = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i])), m = std::max(m, std::abs(ref[i]));
+    return m > 0 ? d / m : 0.0;
+  };
+  std::vector<char> pass4(nbins, 1), pass6(nbins, 1);
+  for (int b = 0; b < nbins; ++b)
+    for (int i = 0; i < 96; ++i) {
+      const double rho = std::min(rho_mid_ + bin * (b + u01(gen)), rho_far_);
+      const int kind = i % 4;  // anywhere; target near the upper wall; source near the lower; both (opposite)
+      double xt = height(kind == 1 || kind == 3 ? 1 : 0), xs = height(kind == 2 || kind == 3 ? 2 : 0);
+      const WallScalars full = interpolate(far_, r0_far_, nr_, rho, xt, xs, true);
+      WallScalars g = full;
+      g += hele_shaw(rho, xt + 0.5 * H, xs + 0.5 * H, H);
+      for (int n : {4, 6}) {
+        const WallScalars low = interpolate(far_, r0_far_, nr_, rho, xt, xs, true, n);
+        std::array<double, 10> dl{}, df{}, dg{};
+        for (int c = 0; c < 5; ++c)
+          dl[c] = low.g_rho[c], dl[5 + c] = low.g_x[c], df[c] = full.g_rho[c], df[5 + c] = full.g_x[c],
+          dg[c] = g.g_rho[c], dg[5 + c] = g.g_x[c];
+        // the stress kernel (derivatives, pressure) is allowed a quarter of the tolerance
+        const double e = std::max(8.0 * group_error(low.g, full.g, g.g),
+                                  4.0 * std::max(group_error(low.p, full.p, g.p), group_error(dl, df, dg)));
+        if (e > tol_) (n == 4 ? pass4 : pass6)[b] = 0;
+      }
+    }
+  for (int b = nbins - 1; b >= 0 && pass4[b]; --b) rho_sten4_ = rho_mid_ + bin * b;
+  for (int b = nbins - 1; b >= 0 && pass6[b]; --b) rho_sten6_ = rho_mid_ + bin * b;
+  rho_sten6_ = std::min(rho_sten6_, rho_sten4_);
+}
+
 WallScalars TwoWallTable::remainder(double rho, double xt, double xs, bool derivatives) const {
-  return interpolate(data_, 0, nr_near_, rho, xt, xs, derivatives);
+  return interpolate(data_, 0, nr_near_, rho, xt, xs, derivatives, 0, true);
 }
 
 WallScalars TwoWallTable::interpolate(const std::vector<double>& table, int r_lo, int r_hi, double rho, double xt_paper,
-                                      double xs_paper, bool derivatives) const {
+                                      double xs_paper, bool derivatives, int n, bool blend) const {
   const double H = W_;
   bool flip = xs_paper > 0.0;
   const double xt = (flip ? -xt_paper : xt_paper) + 0.5 * H, xs = (flip ? -xs_paper : xs_paper) + 0.5 * H;
-  const int n = sten_;
+  if (n == 0) n = sten_;
   const int nrt = r_hi - r_lo;
   const double tr = rho / hr_ + ghost_ - r_lo, tt = xt / ht_, ts = xs / hs_;
   const int r0 = stencil_start(tr, nrt, n), t0 = stencil_start(tt, nt_, n), s0 = stencil_start(ts, ns_, n);
@@ -217,7 +314,11 @@ WallScalars TwoWallTable::interpolate(const std::vector<double>& table, int r_lo
   double v[7] = {0}, vr[7] = {0}, vt[7] = {0};
   const double* origin = table.data() + ((std::size_t(s0) * nt_ + t0) * nrt + r0) * 7;
   const std::size_t sstride = std::size_t(nt_) * nrt * 7, tstride = std::size_t(nrt) * 7;
-  if (n == 8 && derivatives) contract<8, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  if (n == 4 && derivatives) contract<4, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 4) contract<4, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 6 && derivatives) contract<6, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 6) contract<6, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 8 && derivatives) contract<8, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
   else if (n == 8) contract<8, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
   else if (n == 10 && derivatives) contract<10, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
   else if (n == 10) contract<10, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
@@ -230,6 +331,11 @@ WallScalars TwoWallTable::interpolate(const std::vector<double>& table, int r_lo
   }
   s.p[0] = v[5];
   s.p[1] = v[6];
+  if (blend) {
+    const WallScalars c = edge_blend(rho, xt - 0.5 * H, xs - 0.5 * H, derivatives);
+    axpy(s, 1.0, c);
+    for (int i = 0; i < 5; ++i) s.g_x[i] += c.g_x[i];
+  }
   return flip ? reflected(s) : s;
 }
 
@@ -255,7 +361,7 @@ WallScalars TwoWallTable::correction(double rho, double xt, double xs, bool deri
     return s;
   }
   if (rho >= rho_mid_) {
-    WallScalars s = interpolate(far_, r0_far_, nr_, rho, xt, xs, derivatives);
+    WallScalars s = interpolate_far(rho, xt, xs, derivatives);
     s += hele_shaw(rho, xt + 0.5 * H, xs + 0.5 * H, H);
     s -= stokeslet_scalars(rho, xt, xs);
     return s;
@@ -268,7 +374,7 @@ WallScalars TwoWallTable::correction(double rho, double xt, double xs, bool deri
 
 WallScalars TwoWallTable::beyond_hele_shaw(double rho, double xt, double xs, bool derivatives) const {
   if (rho >= rho_far_) return WallScalars{};
-  return interpolate(far_, r0_far_, nr_, rho, xt, xs, derivatives);
+  return interpolate_far(rho, xt, xs, derivatives);
 }
 
 WallScalars TwoWallTable::smooth(double rho, double xt, double xs, bool derivatives) const {
@@ -276,7 +382,7 @@ WallScalars TwoWallTable::smooth(double rho, double xt, double xs, bool derivati
   if (!derivatives && std::abs(xt) > std::abs(xs)) return transposed(smooth(rho, xs, xt, false));  // as in correction()
   if (rho < rho_mid_) return remainder(rho, xt, xs, derivatives);
   WallScalars s = hele_shaw(rho, xt + 0.5 * H, xs + 0.5 * H, H);
-  if (rho < rho_far_) s += interpolate(far_, r0_far_, nr_, rho, xt, xs, derivatives);
+  if (rho < rho_far_) s += interpolate_far(rho, xt, xs, derivatives);
   s -= stokeslet_scalars(rho, xt, xs);
   s -= blake_image_scalars(rho, xt, xs, -0.5 * H, 1, derivatives);
   s -= blake_image_scalars(rho, xt, xs, 0.5 * H, -1, derivatives);

@@ -151,12 +151,25 @@ TEST_CASE("Two walls: Faxen's first-order coefficients from the mid-plane regula
   CHECK(std::abs(R(0, 1)) + std::abs(R(1, 2)) + std::abs(R(0, 2)) < 1e-13);
 }
 
-TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-wall pairs", "[kernels][walls]") {
-  const double W = 3.0, tol = 1e-6;
-  const TwoWallKernel exact(W);
+TwoWallKernel fast_kernel(double W, double tol) {
   kernels::TwoWallTable::Options o;
   o.tol = tol;
-  const TwoWallKernel fast(W, o);
+  return TwoWallKernel(W, o);
+}
+
+// relative errors of the fast kernel's G (x, y) and stress kernel at y against the exact one's
+std::pair<double, double> fast_error(const TwoWallKernel& exact, const TwoWallKernel& fast, const Eigen::Vector3d& x,
+                                     const Eigen::Vector3d& y) {
+  const Eigen::Matrix3d ge = exact.tensor(x, y, false), gf = fast.tensor(x, y, false);
+  const auto te = exact.stress(y, x, false), tf = fast.stress(y, x, false);
+  double d = 0;
+  for (int a = 0; a < 3; ++a) d = std::max(d, (te[a] - tf[a]).cwiseAbs().maxCoeff());
+  return {(ge - gf).cwiseAbs().maxCoeff() / ge.cwiseAbs().maxCoeff(), d / max_abs(te)};
+}
+
+TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-wall pairs", "[kernels][walls]") {
+  const double W = 3.0, tol = 1e-6;
+  const TwoWallKernel exact(W), fast = fast_kernel(W, tol);
   std::mt19937 gen(11);
   std::uniform_real_distribution<double> U(-0.49, 0.49), u01(0.0, 1.0), L(-1.0, 1.0);
   double eg = 0, et = 0;
@@ -166,16 +179,46 @@ TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-
     auto near_wall = [&]() { return (0.5 * W - W * (0.01 + 0.04 * u01(gen))) * (L(gen) > 0 ? 1 : -1); };
     if (i % 4 == 1) x[0] = near_wall();  // within 0.01 ... 0.05 W of a wall
     if (i % 4 == 2) y[0] = near_wall();
-    const Eigen::Matrix3d ge = exact.tensor(x, y, false), gf = fast.tensor(x, y, false);
-    eg = std::max(eg, (ge - gf).cwiseAbs().maxCoeff() / ge.cwiseAbs().maxCoeff());
-    const auto te = exact.stress(y, x, false), tf = fast.stress(y, x, false);
-    double d = 0;
-    for (int a = 0; a < 3; ++a) d = std::max(d, (te[a] - tf[a]).cwiseAbs().maxCoeff());
-    et = std::max(et, d / max_abs(te));
+    const auto [g, t] = fast_error(exact, fast, x, y);
+    eg = std::max(eg, g);
+    et = std::max(et, t);
   }
   INFO("max relative error: G " << eg << ", stress " << et << " (tolerance " << tol << ")");
   CHECK(eg <= tol);
   CHECK(et <= tol);
+}
+
+TEST_CASE("Two walls: the tabulated kernel at 1e-8 near both walls and with the reduced far stencils", "[kernels][walls]") {
+  // Near both walls G is small (it vanishes on each) while its parts S, the two Blake images and
+  // the remainder are not; the table keeps the relative accuracy there because what it holds
+  // vanishes on the walls too. Far out (rho >= rho_stencil6, rho_stencil4) it is read with smaller
+  // stencils, chosen by the table to keep the tolerance.
+  const double W = 3.0, tol = 1e-8;
+  const TwoWallKernel exact(W), fast = fast_kernel(W, tol);
+  const auto* t = fast.table();
+  CHECK(t->rho_stencil6() > t->rho_mid());
+  CHECK(t->rho_stencil4() >= t->rho_stencil6());
+  CHECK(t->rho_stencil4() < t->rho_far());
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto near_wall = [&](int side) { return side * (0.5 * W - W * (0.01 + 0.04 * u01(gen))); };
+  double e_near = 0, e_far = 0;
+  for (int i = 0; i < 80; ++i) {
+    const bool far = i >= 40;
+    const double rho = far ? t->rho_mid() + (t->rho_far() - t->rho_mid()) * u01(gen) : W * u01(gen), a = 2 * M_PI * u01(gen);
+    const int side = u01(gen) < 0.5 ? 1 : -1;
+    double xt = near_wall(side), xs = near_wall(i % 2 ? side : -side);  // the same wall or opposite walls
+    if (far && i % 3 == 0) xt = W * (u01(gen) - 0.5);
+    const Eigen::Vector3d x(xt, 0.0, 0.0), y(xs, rho * std::cos(a), rho * std::sin(a));
+    const auto [g, s] = fast_error(exact, fast, x, y);
+    double& e = far ? e_far : e_near;
+    e = std::max({e, g, s});
+  }
+  INFO("max relative error of G and its stress kernel: near both walls " << e_near << ", far " << e_far << " (tolerance "
+                                                                         << tol << "; stencils of 6 and 4 nodes from rho = "
+                                                                         << t->rho_stencil6() << ", " << t->rho_stencil4() << ")");
+  CHECK(e_near <= tol);
+  CHECK(e_far <= tol);
 }
 
 TEST_CASE("Two walls: the table is cached in HDF5 and read back identically", "[kernels][walls]") {

@@ -58,6 +58,9 @@ class TwoWallTable {
   double gap() const { return W_; }
   double tol() const { return tol_; }
   double rho_far() const { return rho_far_; }
+  /// From these |rho| on the far part is interpolated with 6 and with 4 nodes per direction.
+  double rho_stencil6() const { return rho_sten6_; }
+  double rho_stencil4() const { return rho_sten4_; }
   std::size_t nodes() const { return (data_.size() + far_.size()) / 7; }
   std::size_t bytes() const { return (data_.size() + far_.size()) * sizeof(double); }
   double build_seconds() const { return build_seconds_; }
@@ -80,8 +83,18 @@ class TwoWallTable {
   int nr_ = 0, nt_ = 0, ns_ = 0;  // nodes in |rho| (with ghost layers at rho < 0), x_t, x_s
   int sten_ = 0, ghost_ = 0;      // interpolation stencil (degree + 1), ghost layers
   double hr_ = 0.0, ht_ = 0.0, hs_ = 0.0;
+  // stencil of n nodes per direction (0: the table's own, sten_)
   WallScalars interpolate(const std::vector<double>& table, int r_lo, int r_hi, double rho, double xt, double xs,
-                          bool derivatives) const;
+                          bool derivatives, int n = 0, bool blend = false) const;
+  // the closed-form part C of the near remainder R, x_s <= 0 (see two_wall_table.cpp)
+  WallScalars edge_blend(double rho, double xt, double xs, bool derivatives) const;
+  // the far part with the smallest stencil that keeps its tolerance at this rho (see far_stencils)
+  WallScalars interpolate_far(double rho, double xt, double xs, bool derivatives) const;
+  // From which rho on the far part may be interpolated with 4 and 6 nodes per direction instead of
+  // sten_: G - (Hele-Shaw) decays like exp(-pi rho/W) relative to G, so far out a lower degree
+  // keeps the tolerance. Measured on the table itself, against its full stencil, at sampled points.
+  void far_stencils();
+  double rho_sten4_ = 0.0, rho_sten6_ = 0.0;
   int nr_near_ = 0, r0_far_ = 0;  // rho nodes [0, nr_near_) of the near part, [r0_far_, nr_) of the far part
   double rho_mid_ = 0.0;      // near part (remainder R) below, far part (G - Hele-Shaw) above
   std::vector<double> data_;  // R at [is][it][ir][7]
