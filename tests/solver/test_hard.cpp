@@ -109,16 +109,16 @@ TEST_CASE("A drop on the mid-plane between two walls: Shapira and Haber's confin
   }
 }
 
-TEST_CASE("Two capsules crossing in shear at a minimum gap of 0.06 R", "[solver][hard]") {
-  // spherical neo-Hookean capsules offset by 2 x 0.04 R across the streamlines: cell 1 (above)
-  // overtakes cell 2 and the two flatten against each other while passing, closest (0.0585 R)
-  // just after their centres pass; the near-singular quadrature carries both cells through.
-  // Closer gaps need stiffer capsules: at Ca = 0.02 (offset 2 x 0.08) the gap falls to 0.059 R
-  // with adaptive steps of 1e-3 to 4e-3 and a volume error near 9e-4 (docs/validation.md).
-  const std::string text = "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.05\n"
-                           "center = [0.04, 0.0, -1.25]\n"
-                           "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.05\n"
-                           "center = [-0.04, 0.0, 1.25]\n"
+TEST_CASE("Two capsules crossing in shear at a minimum gap below 0.05 R", "[solver][hard]") {
+  // spherical neo-Hookean capsules (Ca = 0.03) offset by 2 x 0.05 R across the streamlines: cell 1
+  // (above) overtakes cell 2 and the two flatten against each other while passing, closest
+  // (0.0488 R) just after their centres pass; the near-singular quadrature carries both cells
+  // through. Softer capsules flatten more and stay further apart (Ca = 0.05, 2 x 0.04 R: 0.058 R;
+  // 2 x 0.03 R: 0.055 R); data/scenes/crossing.toml (Ca = 0.02) comes to 0.045 R.
+  const std::string text = "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.03\n"
+                           "center = [0.05, 0.0, -1.25]\n"
+                           "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.03\n"
+                           "center = [-0.05, 0.0, 1.25]\n"
                            "[numerics]\np = 8\nupsample = 2\nintegrator = \"adaptive\"\ntolerance = 1e-4\ndt = 0.02\n";
   const scene::Scene s = scene::parse_scene(text, "crossing.toml");
   scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
@@ -150,11 +150,11 @@ TEST_CASE("Two capsules crossing in shear at a minimum gap of 0.06 R", "[solver]
                       << gap_end);
   CHECK(finite);
   CHECK(sim.time() > t_end - 1e-9);
-  CHECK(gap_min < 0.06);  // the near-contact case is reached (measured 0.0585)
+  CHECK(gap_min < 0.05);  // the near-contact case is reached (measured 0.0488)
   CHECK(gap_min > 0.0);   // and the surfaces never touch
   CHECK(volume_error < 1e-3);
   CHECK(d.z() < -2.0);      // cell 2 has passed cell 1 and moves away upstream
   CHECK(gap_end > 0.5);
-  CHECK(-d.x() > 2 * 0.04);  // the crossing leaves the cells further apart across the streamlines
+  CHECK(-d.x() > 2 * 0.05);  // the crossing leaves the cells further apart across the streamlines
   CHECK(energy_max < 4.0 * energy_end);  // the compression while passing stays of the order of the steady deformation
 }
