@@ -34,27 +34,29 @@ Resolution resolution(double tol) {
 }
 
 // The tensor-product contraction of an N x N x N stencil of the seven scalars with the weights in
-// x_s (ws), x_t (wt, dwt) and rho (wr, dwr): values v and, with D, their rho- and x_t-derivatives.
-// Sizes known at compile time let the compiler unroll and vectorize over the seven scalars.
+// x_s (ws), x_t (wt, dwt) and rho (wr, dwr): values v and, with D, their rho- and x_t-derivatives
+// and the two pressure scalars (without D the five velocity scalars only: G needs no more).
+// Sizes known at compile time let the compiler unroll and vectorize over the scalars.
 template <int N, bool D>
 void contract(const double* origin, std::size_t sstride, std::size_t tstride, const double* wr, const double* dwr,
               const double* wt, const double* dwt, const double* ws, double* v, double* vr, double* vt) {
+  constexpr int M = D ? 7 : 5;
   for (int a = 0; a < N; ++a) {
     double va[7] = {0}, var[7] = {0}, vat[7] = {0};
     for (int b = 0; b < N; ++b) {
       const double* base = origin + a * sstride + b * tstride;
       double vb[7] = {0}, vbr[7] = {0};
       for (int c = 0; c < N; ++c)
-        for (int m = 0; m < 7; ++m) {
+        for (int m = 0; m < M; ++m) {
           vb[m] += wr[c] * base[c * 7 + m];
           if constexpr (D) vbr[m] += dwr[c] * base[c * 7 + m];
         }
-      for (int m = 0; m < 7; ++m) {
+      for (int m = 0; m < M; ++m) {
         va[m] += wt[b] * vb[m];
         if constexpr (D) var[m] += wt[b] * vbr[m], vat[m] += dwt[b] * vb[m];
       }
     }
-    for (int m = 0; m < 7; ++m) {
+    for (int m = 0; m < M; ++m) {
       v[m] += ws[a] * va[m];
       if constexpr (D) vr[m] += ws[a] * var[m], vt[m] += ws[a] * vat[m];
     }

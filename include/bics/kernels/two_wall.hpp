@@ -65,7 +65,8 @@ class TwoWallTable {
   std::size_t bytes() const { return (data_.size() + far_.size()) * sizeof(double); }
   double build_seconds() const { return build_seconds_; }
   bool loaded_from_cache() const { return from_cache_; }
-  /// G_W scalars (G - S) as the exact evaluator defines them; value-only when derivatives is false.
+  /// G_W scalars (G - S) as the exact evaluator defines them; with derivatives false only the
+  /// velocity scalars g (no derivatives, no pressure: what G itself needs).
   WallScalars correction(double rho, double xt, double xs, bool derivatives = true) const;
   /// G_W minus the Blake images of both walls: the part smooth on the scale W.
   WallScalars smooth(double rho, double xt, double xs, bool derivatives = true) const;
