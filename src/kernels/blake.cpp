@@ -127,11 +127,20 @@ std::array<Eigen::Matrix3d, 3> blake_stress(const Eigen::Vector3d& y, const Eige
 
 WallScalars blake_image_scalars(double rho, double xt, double xs, double wall_x, int side, bool derivatives) {
   if (!derivatives) {
-    double G[3][3], P[3];
-    blake_local<double>({rho, 0.0, side * (xt - wall_x)}, Eigen::Vector3d(0.0, 0.0, side * (xs - wall_x)), true, G, P);
+    // blake_local's image part written out for a target (rho, 0, z) and a source at height h:
+    // R = (rho, 0, z + h), the components the scalars need
+    const double h = side * (xs - wall_x), R0 = rho, R3 = side * (xt - wall_x) + h;
+    const double iR = 1.0 / std::sqrt(R0 * R0 + R3 * R3), iR3 = iR * iR * iR, iR5 = iR3 * iR * iR;
+    const double hR0R3 = 3.0 * R0 * R3 * iR5;
+    const double G00 = -(iR + R0 * R0 * iR3) + 2.0 * h * (h * iR3 - 3.0 * h * R0 * R0 * iR5 - R3 * iR3 + 3.0 * R0 * R0 * R3 * iR5);
+    const double G11 = -iR + 2.0 * h * (h * iR3 - R3 * iR3);
+    const double G22 = -(iR + R3 * R3 * iR3) - 2.0 * h * (h * iR3 - 3.0 * h * R3 * R3 * iR5 - R3 * iR3 + 3.0 * R3 * R3 * R3 * iR5);
+    const double G02 = -R0 * R3 * iR3 - 2.0 * h * (-h * hR0R3 - R0 * iR3 + R3 * hR0R3);
+    const double G20 = -R0 * R3 * iR3 + 2.0 * h * (-h * hR0R3 + R0 * iR3 + R3 * hR0R3);
+    const double P0 = -2.0 * R0 * iR3 + 4.0 * h * hR0R3, P2 = -2.0 * R3 * iR3 + 4.0 * h * (iR3 - 3.0 * R3 * R3 * iR5);
     WallScalars w;
-    w.g = {G[2][2], side * G[0][2], side * G[2][0], G[1][1], G[0][0] - G[1][1]};
-    w.p = {side * P[2], P[0]};
+    w.g = {G22, side * G02, side * G20, G11, G00 - G11};
+    w.p = {side * P2, P0};
     return w;
   }
   // local axes: (y, z, side (x - wall)); the target (xt, rho, 0) as a dual number in (rho, -, xt)

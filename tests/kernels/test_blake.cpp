@@ -103,3 +103,24 @@ TEST_CASE("Blake: the regular stress integrates to zero over a closed surface (n
   }
   CHECK(worst < 1e-10);
 }
+
+TEST_CASE("Blake: the value-only scalars equal those of the general image system", "[kernels]") {
+  // blake_image_scalars without derivatives has the image system written out for its geometry;
+  // with derivatives it evaluates the general one (dual numbers): the values must agree
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst = 0;
+  for (int i = 0; i < 200; ++i) {
+    const int side = i % 2 ? 1 : -1;
+    const double wall = -0.7 * side, rho = 3.0 * u(gen);
+    const double xt = wall + side * (0.01 + 2.0 * u(gen)), xs = wall + side * (0.01 + 2.0 * u(gen));
+    const kernels::WallScalars a = kernels::blake_image_scalars(rho, xt, xs, wall, side, false);
+    const kernels::WallScalars b = kernels::blake_image_scalars(rho, xt, xs, wall, side, true);
+    double m = 0, d = 0;
+    for (int c = 0; c < 5; ++c) m = std::max(m, std::abs(b.g[c])), d = std::max(d, std::abs(a.g[c] - b.g[c]));
+    for (int c = 0; c < 2; ++c) m = std::max(m, std::abs(b.p[c])), d = std::max(d, std::abs(a.p[c] - b.p[c]));
+    worst = std::max(worst, d / m);
+  }
+  INFO("largest relative difference " << worst);
+  CHECK(worst < 1e-13);
+}
