@@ -255,7 +255,7 @@ void TwoWallTable::far_stencils() {
   // one wall, near both (0.01 ... 0.05 W away); a bin passes when the lower stencil's values,
   // derivatives and pressure differ from the full stencil's by at most tol/8 (values) and tol/4
   // (derivatives, pressure: the stress kernel) of the largest of G's
-  // (near part: its full-stencil value plus the Hele-Shaw term) at every point
+  // (the far part at full stencil plus the Hele-Shaw term) at every point
   const double H = W_, bin = 0.25 * H;
   const int nbins = int(std::ceil((rho_far_ - rho_mid_) / bin));
   std::mt19937 gen(12345);
