@@ -138,6 +138,30 @@ TEST_CASE("Two walls: Blake's kernel when the other wall is far, free space when
   CHECK((G.tensor(x, y, false) - test::stokeslet(x - y)).cwiseAbs().maxCoeff() < 1e-3);
 }
 
+TEST_CASE("Two walls: the wall images summed in scalar form equal Blake's tensors of both walls", "[kernels][walls]") {
+  // image_stokeslet sums both walls' images as scalars and assembles the tensor once; against the
+  // general one-wall tensors, including a target straight above a source (rho = 0)
+  const double W = 3.0;
+  const TwoWallKernel G(W);
+  std::mt19937 gen(8);
+  std::uniform_real_distribution<double> h(-0.49 * W, 0.49 * W), l(-2.0, 2.0);
+  kernels::Points x(6, 3), y(7, 3), q(7, 3);
+  for (int i = 0; i < 6; ++i) x.row(i) << h(gen), l(gen), l(gen);
+  for (int j = 0; j < 7; ++j) y.row(j) << h(gen), l(gen), l(gen), q.row(j) << l(gen), l(gen), l(gen);
+  y(6, 1) = x(0, 1), y(6, 2) = x(0, 2);
+  kernels::Points u = kernels::Points::Zero(6, 3), ref = kernels::Points::Zero(6, 3);
+  G.image_stokeslet(x, y, q, u);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 7; ++j) {
+      const Eigen::Vector3d a = x.row(i).transpose(), b = y.row(j).transpose();
+      const Eigen::Matrix3d B = kernels::blake_tensor(a, b, -0.5 * W, 1, true) + kernels::blake_tensor(a, b, 0.5 * W, -1, true);
+      ref.row(i) += (B * q.row(j).transpose()).transpose();
+    }
+  const double d = (u - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+  INFO("relative difference " << d);
+  CHECK(d < 1e-13);
+}
+
 TEST_CASE("Two walls: Faxen's first-order coefficients from the mid-plane regular part", "[kernels][walls]") {
   // c = -(3/4) l G'_aa at the mid-plane, l = W/2: 1.004 along the walls, 1.452 normal to them
   // (physics.md section 5); Blake's one-wall analogue gives 9/16 and 9/8.
