@@ -333,11 +333,7 @@ WallScalars TwoWallTable::interpolate(const std::vector<double>& table, int r_lo
   }
   s.p[0] = v[5];
   s.p[1] = v[6];
-  if (blend) {
-    const WallScalars c = edge_blend(rho, xt - 0.5 * H, xs - 0.5 * H, derivatives);
-    axpy(s, 1.0, c);
-    for (int i = 0; i < 5; ++i) s.g_x[i] += c.g_x[i];
-  }
+  if (blend) s += edge_blend(rho, xt - 0.5 * H, xs - 0.5 * H, derivatives);
   return flip ? reflected(s) : s;
 }
 

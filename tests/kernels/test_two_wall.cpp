@@ -20,6 +20,22 @@ double max_abs(const std::array<Eigen::Matrix3d, 3>& T) {
   for (const auto& t : T) m = std::max(m, t.cwiseAbs().maxCoeff());
   return m;
 }
+
+TwoWallKernel fast_kernel(double W, double tol) {
+  kernels::TwoWallTable::Options o;
+  o.tol = tol;
+  return TwoWallKernel(W, o);
+}
+
+// relative errors of the fast kernel's G (x, y) and stress kernel at y against the exact one's
+std::pair<double, double> fast_error(const TwoWallKernel& exact, const TwoWallKernel& fast, const Eigen::Vector3d& x,
+                                     const Eigen::Vector3d& y) {
+  const Eigen::Matrix3d ge = exact.tensor(x, y, false), gf = fast.tensor(x, y, false);
+  const auto te = exact.stress(y, x, false), tf = fast.stress(y, x, false);
+  double d = 0;
+  for (int a = 0; a < 3; ++a) d = std::max(d, (te[a] - tf[a]).cwiseAbs().maxCoeff());
+  return {(ge - gf).cwiseAbs().maxCoeff() / ge.cwiseAbs().maxCoeff(), d / max_abs(te)};
+}
 }  // namespace
 
 TEST_CASE("Two walls: G vanishes on both walls and is symmetric", "[kernels][walls]") {
@@ -173,22 +189,6 @@ TEST_CASE("Two walls: Faxen's first-order coefficients from the mid-plane regula
   CHECK(-0.75 * l * R(2, 2) == Approx(1.004).epsilon(5e-4));
   CHECK(-0.75 * l * R(0, 0) == Approx(1.452).epsilon(1e-3));
   CHECK(std::abs(R(0, 1)) + std::abs(R(1, 2)) + std::abs(R(0, 2)) < 1e-13);
-}
-
-TwoWallKernel fast_kernel(double W, double tol) {
-  kernels::TwoWallTable::Options o;
-  o.tol = tol;
-  return TwoWallKernel(W, o);
-}
-
-// relative errors of the fast kernel's G (x, y) and stress kernel at y against the exact one's
-std::pair<double, double> fast_error(const TwoWallKernel& exact, const TwoWallKernel& fast, const Eigen::Vector3d& x,
-                                     const Eigen::Vector3d& y) {
-  const Eigen::Matrix3d ge = exact.tensor(x, y, false), gf = fast.tensor(x, y, false);
-  const auto te = exact.stress(y, x, false), tf = fast.stress(y, x, false);
-  double d = 0;
-  for (int a = 0; a < 3; ++a) d = std::max(d, (te[a] - tf[a]).cwiseAbs().maxCoeff());
-  return {(ge - gf).cwiseAbs().maxCoeff() / ge.cwiseAbs().maxCoeff(), d / max_abs(te)};
 }
 
 TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-wall pairs", "[kernels][walls]") {
