@@ -323,14 +323,14 @@ Scene parse_scene(const std::string& text, const std::string& name) {
 
   const Reader num(sub_table(root, "numerics", name), name, "[numerics]",
                    {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular", "kernel",
-                    "kernel_tol", "kernel_cache", "wall_order"},
+                    "kernel_tol", "kernel_cache", "wall_order", "precondition_every"},
                    1);
   s.numerics.p = num.integer("p", 12, 4, 64);
   s.numerics.upsample = num.integer("upsample", 2, 1, 4);
   if (s.numerics.p * s.numerics.upsample > 128)
     num.fail("upsample", "p x upsample = " + std::to_string(s.numerics.p * s.numerics.upsample) +
                              " exceeds 128; lower p or upsample");
-  s.numerics.integrator = num.choice("integrator", "rk4", {"heun", "rk4", "adaptive", "semi-implicit"});
+  s.numerics.integrator = num.choice("integrator", "rk4", {"heun", "rk4", "adaptive", "semi-implicit", "ros2"});
   s.numerics.dt = num.number("dt", 0.005 / T, 0.0, 10.0 / T, true) * T;
   s.numerics.tolerance = num.number("tolerance", 1e-4, 0.0, 0.1, true);
   s.numerics.t_end = num.number("t_end", 1.0 / T, 0.0, 1e7 / T, true) * T;
@@ -340,6 +340,9 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.numerics.kernel_tol = num.number("kernel_tol", 1e-6, 1e-11, 1e-3, false);
   s.numerics.kernel_cache = num.text("kernel_cache", "");
   s.numerics.wall_order = num.integer("wall_order", s.numerics.p, 2, s.numerics.p);
+  s.numerics.precondition_every = num.integer("precondition_every", 20, 0, 1000000);
+  if (num.has("precondition_every") && s.numerics.integrator != "semi-implicit" && s.numerics.integrator != "ros2")
+    num.fail("precondition_every", "applies to the semi-implicit integrators only (integrator = \"semi-implicit\" or \"ros2\")");
   if (s.walls != "two" && (num.has("kernel") || num.has("kernel_tol") || num.has("kernel_cache") || num.has("wall_order")))
     num.fail(num.has("kernel")       ? "kernel"
              : num.has("kernel_tol") ? "kernel_tol"
@@ -449,7 +452,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       num.fail("p", "RBC shapes need p >= 6 (the Evans-Fung surface has degree 5)");
     s.cells.push_back(cc);
   }
-  if (s.numerics.integrator == "semi-implicit")
+  if (s.numerics.integrator == "semi-implicit" || s.numerics.integrator == "ros2")
     for (const auto& c : s.cells)
       if (c.model == "rigid" || c.viscosity_ratio != 1.0)
         num.fail("integrator", "the semi-implicit scheme handles deformable cells with viscosity_ratio 1 only; "
@@ -529,6 +532,12 @@ std::string describe(const Scene& s) {
   o << "numerics: p = " << s.numerics.p << ", evaluation grids of order " << s.numerics.p * s.numerics.upsample
     << ", integrator " << s.numerics.integrator << ", dt = " << s.numerics.dt;
   if (s.numerics.integrator == "adaptive") o << ", tolerance " << s.numerics.tolerance;
+  if (s.numerics.integrator == "semi-implicit" || s.numerics.integrator == "ros2") {
+    if (s.numerics.precondition_every > 0)
+      o << ", per-cell preconditioner rebuilt every " << s.numerics.precondition_every << " steps";
+    else
+      o << ", no preconditioner";
+  }
   if (s.numerics.wall_order != s.numerics.p) o << ", smooth wall part on the order-" << s.numerics.wall_order << " grid";
   o << ", t_end = " << s.numerics.t_end << ", GMRES rtol " << s.numerics.gmres_rtol
     << ", near-singular " << (s.numerics.near_singular ? "on" : "off") << "\n";

@@ -21,14 +21,30 @@ PetscErrorCode shell_mult(Mat A, Vec in, Vec out) {
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode shell_pc(PC pc, Vec in, Vec out) {
+  PetscFunctionBeginUser;
+  LinearMap* m = nullptr;
+  PetscCall(PCShellGetContext(pc, &m));
+  const PetscScalar* a = nullptr;
+  PetscScalar* b = nullptr;
+  PetscCall(VecGetArrayRead(in, &a));
+  PetscCall(VecGetArray(out, &b));
+  (*m)(a, b);
+  PetscCall(VecRestoreArray(out, &b));
+  PetscCall(VecRestoreArrayRead(in, &a));
+  PetscFunctionReturn(0);
+}
+
 void check(PetscErrorCode e) {
   if (e) throw Error("PETSc failed in a GMRES solve (error code " + std::to_string(e) + ")");
 }
 }  // namespace
 
-KrylovResult gmres_solve(MPI_Comm comm, const char* prefix, PetscInt nloc, const Apply& apply, const std::vector<double>& b,
-                         std::vector<double>& x, double rtol, int max_it) {
+KrylovResult gmres_solve(MPI_Comm comm, const char* prefix, PetscInt nloc, const LinearMap& apply,
+                         const std::vector<double>& b, std::vector<double>& x, double rtol, int max_it,
+                         const LinearMap* precondition) {
   Apply op = apply;
+  LinearMap pm = precondition ? *precondition : LinearMap();
   Mat A;
   Vec bv, xv;
   KSP ksp;
@@ -48,7 +64,15 @@ KrylovResult gmres_solve(MPI_Comm comm, const char* prefix, PetscInt nloc, const
   check(KSPSetOperators(ksp, A, A));
   PC pc;
   check(KSPGetPC(ksp, &pc));
-  check(PCSetType(pc, PCNONE));
+  if (precondition) {
+    check(PCSetType(pc, PCSHELL));
+    check(PCShellSetContext(pc, &pm));
+    check(PCShellSetApply(pc, shell_pc));
+    check(PCShellSetName(pc, "bics block"));
+    check(KSPSetPCSide(ksp, PC_RIGHT));
+  } else {
+    check(PCSetType(pc, PCNONE));
+  }
   check(KSPSetTolerances(ksp, rtol, PETSC_DEFAULT, PETSC_DEFAULT, max_it));
   check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));
   check(KSPSetFromOptions(ksp));

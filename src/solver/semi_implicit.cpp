@@ -1,6 +1,8 @@
 #include "bics/solver/semi_implicit.hpp"
 
 #include "bics/solver/krylov.hpp"
+
+#include <cmath>
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 
@@ -23,60 +25,144 @@ void pack(const std::vector<sh::ShVector>& v, double* a, int p) {
 }
 }  // namespace
 
-SemiImplicitEuler::SemiImplicitEuler(CellModel& model, VelocitySolver& linear, double gmres_rtol)
-    : model_(model), linear_(linear), rtol_(gmres_rtol) {
+SemiImplicit::SemiImplicit(CellModel& model, VelocitySolver& linear, SemiImplicitOptions o)
+    : model_(model), linear_(linear), o_(o) {
   for (std::size_t i = 0; i < model.size(); ++i)
     require(!model.cell(i).body.rigid && model.cell(i).body.lambda == 1.0,
             "the semi-implicit scheme handles deformable cells with viscosity ratio 1; use an explicit integrator");
+  require(o_.order == 1 || o_.order == 2, "the semi-implicit scheme has order 1 (Euler) or 2 (ROS2)");
+  require(o_.precondition_every >= 0, "precondition_every must be 0 (no preconditioner) or a number of steps");
+  if (o_.precondition_every > 0)
+    self_ = std::make_unique<VelocitySolver>(free_space_, ShearFlow{0.0}, linear.discretization(), PETSC_COMM_SELF);
 }
 
-void SemiImplicitEuler::step(double dt, std::vector<sh::ShVector>& x) {
+SemiImplicit::~SemiImplicit() = default;
+
+void SemiImplicit::build_preconditioner(double c, const std::vector<sh::ShVector>& x,
+                                        const std::vector<sh::ShVector>& f0) {
+  log::Scope scope(log::event("SemiImplicitPC"));
+  const int p = model_.order();
+  const std::size_t n = x.size();
+  const int m = per_cell(p);
+  const sh::ShTransform tp(p);
+  std::vector<double> xa(n * m);
+  pack(x, xa.data(), p);
+  // the cells' own single layers, as matrices from load to velocity coefficients (geometry only):
+  // rebuilt every precondition_every steps
+  if (single_layers_.empty() || since_build_ >= o_.precondition_every) {
+    log::Scope s_scope(log::event("SemiImplicitPCS"));
+    single_layers_.assign(n, Eigen::MatrixXd::Zero(m, m));
+    const std::vector<Body> one(1, Body::fluid());
+    std::vector<double> e(m, 0.0);
+    for (int j = 0; j < m; ++j) {
+      e[j] = 1.0;
+      const std::vector<sh::ShVector> load = unpack(e.data(), 1, p);
+      e[j] = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::vector<kernels::Points> u = self_->solve({x[i]}, load, one);
+        std::vector<double> col(m);
+        pack({tp.analyze(quadrature::to_grid(u[0], tp.grid().nlat(), tp.grid().nlon()))}, col.data(), p);
+        single_layers_[i].col(j) = Eigen::Map<const Eigen::VectorXd>(col.data(), m);
+      }
+    }
+    since_build_ = 0;
+    ++builds_;
+  }
+  // the loads' Jacobians (cheap: one load per column, all cells at once), every step
+  std::vector<double> eps(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double sq = 0;
+    for (int k = 0; k < m; ++k) sq += xa[i * m + k] * xa[i * m + k];
+    eps[i] = 1e-7 * (1.0 + std::sqrt(sq));
+  }
+  std::vector<Eigen::MatrixXd> J(n, Eigen::MatrixXd(m, m));
+  std::vector<double> fa(n * m), fea(n * m);
+  pack(f0, fa.data(), p);
+  for (int j = 0; j < m; ++j) {
+    std::vector<double> xe = xa;
+    for (std::size_t i = 0; i < n; ++i) xe[i * m + j] += eps[i];
+    pack(model_.loads(unpack(xe.data(), n, p)), fea.data(), p);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < m; ++k) J[i](k, j) = (fea[i * m + k] - fa[i * m + k]) / eps[i];
+  }
+  blocks_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    blocks_.emplace_back(Eigen::MatrixXd(Eigen::MatrixXd::Identity(m, m) - c * single_layers_[i] * J[i]));
+}
+
+void SemiImplicit::step(double dt, std::vector<sh::ShVector>& x) {
   log::Scope scope(log::event("SemiImplicitStep"));
   const int p = model_.order();
   const std::size_t n = x.size();
+  const int m = per_cell(p);
+  // Euler: (I - dt W) k = u(x_n), x_{n+1} = x_n + dt k. ROS2 (gamma = 1 + 1/sqrt 2):
+  // (I - gamma dt W) k1 = u(x_n), (I - gamma dt W) k2 = u(x_n + dt k1) - 2 k1,
+  // x_{n+1} = x_n + dt (3 k1 + k2)/2, with W = S_n J_n frozen at x_n for both stages.
+  const double c = o_.order == 2 ? (1.0 + 1.0 / std::sqrt(2.0)) * dt : dt;
   const std::vector<sh::ShVector> u0 = model_.velocity(x);  // u(x_n) with the imposed flow
   const std::vector<sh::ShVector> f0 = model_.loads(x);
   const std::vector<Body> bodies(n, Body::fluid());
   const sh::ShTransform tp(p);
   double xn = 0;
   for (const auto& cell : x)
-    for (const auto& c : cell) xn += c.c.squaredNorm();
-  // (I - dt S_n J_n) v, with J_n v by a forward difference scaled to the size of v
+    for (const auto& cc : cell) xn += cc.c.squaredNorm();
+  // (I - c S_n J_n) v, with J_n v by a forward difference scaled to the size of v
   auto apply = [&](const double* in, double* out) {
     const std::vector<sh::ShVector> v = unpack(in, n, p);
     double vn = 0;
     for (const auto& cell : v)
-      for (const auto& c : cell) vn += c.c.squaredNorm();
+      for (const auto& cc : cell) vn += cc.c.squaredNorm();
     std::vector<sh::ShVector> r = v;
     if (vn > 0) {
       const double eps = 1e-7 * (1.0 + std::sqrt(xn)) / std::sqrt(vn);
       std::vector<sh::ShVector> xe = x;
       for (std::size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) xe[i][c].c += eps * v[i][c].c;
+        for (int k = 0; k < 3; ++k) xe[i][k].c += eps * v[i][k].c;
       std::vector<sh::ShVector> Jv = model_.loads(xe);
       for (std::size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) Jv[i][c].c = (Jv[i][c].c - f0[i][c].c) / eps;
+        for (int k = 0; k < 3; ++k) Jv[i][k].c = (Jv[i][k].c - f0[i][k].c) / eps;
       const std::vector<kernels::Points> u = linear_.solve(x, Jv, bodies);
       for (std::size_t i = 0; i < n; ++i) {
         const sh::ShVector uc = tp.analyze(quadrature::to_grid(u[i], tp.grid().nlat(), tp.grid().nlon()));
-        for (int c = 0; c < 3; ++c) r[i][c].c -= dt * uc[c].c;
+        for (int k = 0; k < 3; ++k) r[i][k].c -= c * uc[k].c;
       }
     }
     pack(r, out, p);
   };
-  std::vector<double> b(n * per_cell(p)), d;
-  std::vector<sh::ShVector> rhs = u0;
-  for (auto& cell : rhs)
-    for (auto& c : cell) c.c *= dt;
-  pack(rhs, b.data(), p);
-  d = b;  // initial guess: the explicit Euler step
-  // the operator couples the cells of all ranks: distributed on the solver's communicator
-  const KrylovResult res = gmres_solve(linear_.comm(), "bics_si_", PetscInt(b.size()), apply, b, d, rtol_, 200);
-  iterations_ = res.iterations;
-  if (!res.converged) throw Error("GMRES did not converge in the semi-implicit step (" + res.reason + "); reduce dt");
-  const std::vector<sh::ShVector> delta = unpack(d.data(), n, p);
+  if (o_.precondition_every > 0) build_preconditioner(c, x, f0);
+  ++since_build_;
+  const LinearMap precondition = [&](const double* in, double* out) {
+    for (std::size_t i = 0; i < blocks_.size(); ++i)
+      Eigen::Map<Eigen::VectorXd>(out + i * m, m) = blocks_[i].solve(Eigen::Map<const Eigen::VectorXd>(in + i * m, m));
+  };
+  iterations_ = 0;
+  // k = (I - c W)^-1 r, starting from k = r (the explicit step); the operator couples the cells of
+  // all ranks: distributed on the solver's communicator
+  auto solve = [&](const std::vector<sh::ShVector>& r) {
+    std::vector<double> b(n * m);
+    pack(r, b.data(), p);
+    std::vector<double> k = b;
+    const KrylovResult res = gmres_solve(linear_.comm(), "bics_si_", PetscInt(b.size()), apply, b, k, o_.gmres_rtol,
+                                         o_.max_iterations, o_.precondition_every > 0 ? &precondition : nullptr);
+    iterations_ += res.iterations;
+    if (!res.converged) throw Error("GMRES did not converge in the semi-implicit step (" + res.reason + "); reduce dt");
+    return unpack(k.data(), n, p);
+  };
+  const std::vector<sh::ShVector> k1 = solve(u0);
+  if (o_.order == 1) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) x[i][k].c += dt * k1[i][k].c;
+    return;
+  }
+  std::vector<sh::ShVector> x1 = x;
   for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) x[i][c].c += delta[i][c].c;
+    for (int k = 0; k < 3; ++k) x1[i][k].c += dt * k1[i][k].c;
+  std::vector<sh::ShVector> r2 = model_.velocity(x1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) r2[i][k].c -= 2.0 * k1[i][k].c;
+  const std::vector<sh::ShVector> k2 = solve(r2);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) x[i][k].c += dt * (1.5 * k1[i][k].c + 0.5 * k2[i][k].c);
 }
 
 }  // namespace bics::solver

@@ -19,7 +19,7 @@ Simulation::Simulation(CellModel& model, std::vector<sh::ShVector> x0, Simulatio
   drift_.assign(x_.size(), Drift{0, 0, false});
   if (o_.stepper == SimulationOptions::Stepper::SemiImplicit) {
     require(linear != nullptr, "the semi-implicit stepper needs a linear velocity solver (zero imposed flow)");
-    semi_ = std::make_unique<SemiImplicitEuler>(model, *linear);
+    semi_ = std::make_unique<SemiImplicit>(model, *linear, o_.semi);
   }
 }
 
@@ -45,8 +45,11 @@ void Simulation::step(double until) {
       break;
     }
   }
-  t_ += last_dt_;
   ++steps_;
+  // fixed steps: the time as a product, not a sum, so that it does not drift from the output
+  // times over long runs (20000 sums of 0.02 miss t = 400 by more than 1e-12)
+  if (o_.stepper == SimulationOptions::Stepper::Adaptive23) t_ += last_dt_;
+  else t_ = t_base_ + (steps_ - steps_base_) * dt_;
   if (o_.filter)
     for (auto& x : x_)
       for (auto& c : x) c.filter([&](int l) { return o_.filter(l, c.p); });
@@ -59,8 +62,8 @@ void Simulation::restore(double t, int steps, double dt, std::vector<sh::ShVecto
           "restart: the checkpoint holds " + std::to_string(x.size()) + " cells, the scene " + std::to_string(x_.size()));
   for (const auto& c : x)
     require(c[0].p == tp_.order(), "restart: the checkpoint's order p differs from the scene's");
-  t_ = t;
-  steps_ = steps;
+  t_ = t_base_ = t;
+  steps_ = steps_base_ = steps;
   dt_ = dt;
   x_ = std::move(x);
   V0_ = std::move(V0);
@@ -97,8 +100,10 @@ void Simulation::check_conservation() {
     if (std::abs(drift_[i].volume_error) > o_.volume_error_limit)
       throw Error("the run went unstable at t = " + std::to_string(t_) + " (step " + std::to_string(steps_) + "): cell " +
                   std::to_string(o_.first_cell + int(i) + 1) + " changed its volume by " + std::to_string(100 * drift_[i].volume_error) +
-                  "%; the step is beyond the explicit stability limit of the membrane (stiff for large area moduli C "
-                  "and small Ca): reduce dt or use the adaptive integrator");
+                  (semi_ ? std::string("%; the semi-implicit step is too large for the membrane's nonlinearity: reduce dt")
+                         : std::string("%; the step is beyond the explicit stability limit of the membrane (stiff for large "
+                                       "area moduli C and small Ca): reduce dt, or use the adaptive or a semi-implicit "
+                                       "integrator")));
     drift_[i].area_error = s.area() / A0_[i] - 1;
   }
 }

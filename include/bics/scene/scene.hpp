@@ -39,6 +39,7 @@ struct Numerics {
   double kernel_tol = 1e-6;      // two walls: accuracy of the tabulated kernel
   std::string kernel_cache;      // two walls: HDF5 file caching the table ("" = build every run)
   int wall_order = 12;           // two walls: order of the grid for the kernel's smooth part (default p)
+  int precondition_every = 20;   // semi-implicit: steps between rebuilds of the per-cell preconditioner (0: none)
 };
 
 struct Output {

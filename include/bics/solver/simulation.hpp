@@ -18,6 +18,7 @@ struct SimulationOptions {
   enum class Stepper { Heun2, Classic4, Adaptive23, SemiImplicit } stepper = Stepper::Classic4;
   double dt = 1e-3;                     // fixed step, or the first step of the adaptive scheme
   AdaptiveOptions adaptive;             // used by Adaptive23
+  SemiImplicitOptions semi;             // used by SemiImplicit
   double volume_correction_above = 0;   // > 0: correct a cell whose |dV/V0| exceeds this
   std::function<double(int, int)> filter;  // optional filter sigma(l, p) applied after every step
   double volume_error_limit = 0.05;     // |dV/V0| beyond this stops the run as unstable
@@ -47,6 +48,8 @@ class Simulation {
   double next_dt() const { return dt_; }
   const std::vector<double>& initial_volumes() const { return V0_; }
   const std::vector<double>& initial_areas() const { return A0_; }
+  /// The semi-implicit stepper (null for the explicit ones): its GMRES iterations and preconditioner builds.
+  const SemiImplicit* semi_implicit() const { return semi_.get(); }
   /// Continues a run from a checkpoint: state, time, step count, next dt and the initial volumes and
   /// areas the drift is measured against.
   void restore(double t, int steps, double dt, std::vector<sh::ShVector> x, std::vector<double> V0, std::vector<double> A0);
@@ -57,7 +60,7 @@ class Simulation {
   void check_conservation();
 
   CellModel& model_;
-  std::unique_ptr<SemiImplicitEuler> semi_;
+  std::unique_ptr<SemiImplicit> semi_;
   std::vector<sh::ShVector> x_;
   SimulationOptions o_;
   AdaptiveRk23 adaptive_;
@@ -67,6 +70,8 @@ class Simulation {
   std::vector<std::string> log_;
   double t_ = 0, dt_, last_dt_ = 0;
   int steps_ = 0;
+  double t_base_ = 0;  // fixed steps: t = t_base + (steps - steps_base) dt
+  int steps_base_ = 0;
 };
 
 }  // namespace bics::solver

@@ -83,6 +83,7 @@ class VelocitySolver {
   /// Targets evaluated near-singularly in the last solve (single-layer pass).
   int last_near_targets() const { return near_targets_; }
   const Discretization& discretization() const { return d_; }
+  const kernels::Kernel& kernel() const { return kernel_; }
   MPI_Comm comm() const { return comm_; }
 
  private:
