@@ -141,7 +141,12 @@ int run(const Args& args) {
   if (resume) {
     const io::Checkpoint c = io::read_checkpoint(ckpts.back().string());
     const int last = rm.first + int(rm.initial.size());
-    sim.restore(c.time, c.step, c.dt, std::vector<sh::ShVector>(c.shapes.begin() + rm.first, c.shapes.begin() + last),
+    // fixed steps continue with the scene's dt (a run that went unstable is resumed with a smaller
+    // one); the adaptive stepper with the step it had reached
+    const double dt = s.numerics.integrator == "adaptive" ? c.dt : s.numerics.dt;
+    if (rank == 0 && s.numerics.integrator != "adaptive" && std::abs(dt - c.dt) > 1e-12 * c.dt)
+      std::fprintf(stderr, "resuming with the scene's dt = %g (the checkpoint's steps were %g)\n", dt, c.dt);
+    sim.restore(c.time, c.step, dt, std::vector<sh::ShVector>(c.shapes.begin() + rm.first, c.shapes.begin() + last),
                 std::vector<double>(c.initial_volumes.begin() + rm.first, c.initial_volumes.begin() + last),
                 std::vector<double>(c.initial_areas.begin() + rm.first, c.initial_areas.begin() + last));
   }
@@ -283,17 +288,20 @@ int run(const Args& args) {
     }
     ++steps_here;
     log::StageScope in_output(output);
-    if (sim.time() >= next_out - 1e-9 * sim.last_dt() || sim.time() >= t_end - 1e-12) {
+    const bool at_end = sim.time() >= t_end - 1e-12 * std::max(1.0, t_end);  // the loop's own end test
+    if (sim.time() >= next_out - 1e-9 * sim.last_dt() || at_end) {
       write_row(local_rows(), before.empty() ? local_rows(false) : before, sim.last_dt());
       next_out += every;
       if (rank == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_end - sim.time());
+        // GMRES: the velocity solve's iterations, or the semi-implicit step's
+        const int its = sim.semi_implicit() ? sim.semi_implicit()->last_iterations() : rm.model->last_iterations();
         std::fprintf(stderr, "t = %.4g / %.4g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n", sim.time(), t_end,
-                     sim.steps(), sim.last_dt(), rm.model->last_iterations(), el, left);
+                     sim.steps(), sim.last_dt(), its, el, left);
       }
     }
-    if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (sim.time() >= t_end - 1e-12 && s.output.surfaces)) {
+    if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (at_end && s.output.surfaces)) {
       if (sim.time() >= next_sf - 1e-9 * sim.last_dt()) next_sf += sf_every;
       write_surfaces();
     }

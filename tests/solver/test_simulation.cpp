@@ -84,3 +84,27 @@ TEST_CASE("Simulation: a filter acts on every step, and the adaptive stepper agr
   CHECK(b.time() == Approx(0.1).epsilon(1e-12));  // landed on the requested time
   CHECK(std::abs(Da - Db) < 1e-5);
 }
+
+TEST_CASE("Simulation: fixed steps keep the time on the multiples of dt over many steps, also after a restart",
+          "[solver]") {
+  // 200 sums of 0.02 land 3e-15 off 4; long runs (20000 steps) drift past the output
+  // schedule's tolerance that way, so the time of a fixed step is a product
+  const int p = 4;
+  DropSetup setup(p, 1.0);
+  solver::SimulationOptions o;
+  o.stepper = solver::SimulationOptions::Stepper::Heun2;
+  o.dt = 0.02;
+  solver::Simulation sim(setup.model, {surface::shapes::sphere(p)}, o);
+  double sum = 0;
+  for (int s = 0; s < 200; ++s) {
+    sim.step();
+    sum += o.dt;
+  }
+  CHECK(sum != 4.0);  // what summing would give
+  CHECK(sim.time() == 4.0);
+  solver::Simulation again(setup.model, {surface::shapes::sphere(p)}, o);
+  again.restore(1.0, 50, 0.02, sim.shapes(), sim.initial_volumes(), sim.initial_areas());
+  for (int s = 0; s < 100; ++s) again.step();
+  CHECK(again.steps() == 150);
+  CHECK(again.time() == 1.0 + 100 * 0.02);
+}
