@@ -123,7 +123,7 @@ int run(const Args& args) {
   const auto ckpts = checkpoints(dir);
   if (resume) require(!ckpts.empty(), "--resume: " + out_dir + " holds no checkpoint to continue from");
   if (finished && !overwrite && !resume)
-    throw Error(out_dir + " holds a finished run; use --overwrite to replace it or -o for another directory");
+    throw Error(out_dir + " holds a finished run; use --overwrite to replace it, -o for another directory, or --resume with a later t_end to continue it");
   if (!finished && !ckpts.empty() && !overwrite && !resume)
     throw Error(out_dir + " holds an unfinished run; use --resume to continue it or --overwrite to start anew");
 
