@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Pattern of a many-cell run in a periodic box (the seed's Fig. 4 set-up): reads DIR/diagnostics.csv
 and DIR/summary.json of `bics run`, writes DIR/crystal.png (the final positions in the (z, y) plane,
-3 x 3 boxes, and the nearest-neighbour distances and heights over time) and prints the final
+3 x 3 boxes; the nearest-neighbour distances and heights over time; and, every WINDOW/2 strain
+units, the mirror mismatch and how far the relative positions moved over the WINDOW before, which
+show whether and when the pattern settles) and prints the final
 pattern: positions in the box, nearest-neighbour distances, how far the pattern still moves over
 the last WINDOW strain units, and its mirror symmetry about the flow direction (the smallest
 mismatch, over mirror lines y = const, between the pattern and its reflection, cells matched by
@@ -78,14 +80,18 @@ def main():
                 best = min(best, e)
         return best
 
+    def motion(k1):  # largest change of the relative positions over the window ending at row k1
+        k0 = next(k for k in range(len(t)) if t[k] >= t[k1] - a.window - 1e-9)
+        return t[k1] - t[k0], max(math.hypot(wrap(r1[0] - r0[0], Ly), wrap(r1[1] - r0[1], Lz))
+                                  for r0, r1 in zip(relative(pos[k0]), relative(pos[k1])))
+
     final = pos[-1]
-    k0 = next(k for k in range(len(t)) if t[k] >= t[-1] - a.window - 1e-9)
-    drift = max(math.hypot(wrap(r1[0] - r0[0], Ly), wrap(r1[1] - r0[1], Lz)) for r0, r1 in zip(relative(pos[k0]), relative(final)))
+    span, drift = motion(len(t) - 1)
     print(f"{a.dir}: {n} cells in a box {Ly:g} x {Lz:g}, t = {t[-1]:g}")
     for i, q in enumerate(final):
         print(f"  cell {i + 1}: x = {q[0]:+.4f}  y = {wrap(q[1], Ly):+8.4f}  z = {wrap(q[2], Lz):+8.4f}")
     print("  nearest-neighbour distances: " + ", ".join(f"{d:.3f}" for d in nn(final)))
-    print(f"  largest change of the relative positions over the last {t[-1] - t[k0]:g} strain units: {drift:.4f} R")
+    print(f"  largest change of the relative positions over the last {span:g} strain units: {drift:.4f} R")
     if n <= 6:
         print(f"  mirror symmetry about the flow direction: mismatch {mirror_mismatch(final):.3f} R")
     try:
@@ -95,7 +101,7 @@ def main():
     except ImportError:
         print("matplotlib not found (Debian: apt-get install python3-matplotlib); no plot written")
         return
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.5), gridspec_kw={"width_ratios": [1.3, 1]})
+    fig, (ax, bx, cx) = plt.subplots(1, 3, figsize=(16, 4.5), gridspec_kw={"width_ratios": [1.3, 1, 1]})
     for i, q in enumerate(final):
         y, z = wrap(q[1], Ly), wrap(q[2], Lz)
         for a_, b_ in itertools.product((-1, 0, 1), repeat=2):
@@ -117,6 +123,22 @@ def main():
         bx2.plot(t, [p[i][0] for p in pos], color=f"C{i}", ls=":", lw=0.8)
     bx2.set_ylabel("x / R (dotted)")
     bx.legend(fontsize=8, loc="lower right")
+    # every half window: the pattern's motion over the window before, and its mirror mismatch
+    rows_k, next_t = [], t[0] + a.window
+    for k in range(len(t)):
+        if t[k] >= next_t - 1e-9:
+            rows_k.append(k)
+            next_t = t[k] + 0.5 * a.window
+    if rows_k and rows_k[-1] != len(t) - 1 and t[-1] >= t[0] + a.window:
+        rows_k.append(len(t) - 1)
+    cx.semilogy([t[k] for k in rows_k], [max(motion(k)[1], 1e-6) for k in rows_k], "k-",
+                label=f"motion over {a.window:g} strain units")
+    if n <= 6:
+        cx.semilogy([t[k] for k in rows_k], [max(mirror_mismatch(pos[k]), 1e-6) for k in rows_k], "C3--",
+                    label="mirror mismatch")
+    cx.set_xlabel("strain units")
+    cx.set_ylabel("R")
+    cx.legend(fontsize=8)
     fig.tight_layout()
     png = os.path.join(a.dir, "crystal.png")
     fig.savefig(png, dpi=120)
