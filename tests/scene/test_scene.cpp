@@ -62,6 +62,20 @@ TEST_CASE("Scene: wrong types and out-of-range values name the key and the allow
   CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa = 0.1\nCa_seed = 0.05\n"), Contains("not both"));
   CHECK_THROWS_WITH(parse("[domain]\n"), Contains("no [[cell]]"));
   CHECK_THROWS_WITH(parse("[domain\nwalls = 1\n"), Contains("not valid TOML"));
+  CHECK_THROWS_WITH(parse("[numerics]\nprecondition_every = 5\n" + capsule),
+                    Contains("[numerics] precondition_every: applies to the semi-implicit integrators only"));
+  CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"ros2\"\nprecondition_every = -1\n" + capsule),
+                    Contains("out of range"));
+}
+
+TEST_CASE("Scene: the semi-implicit integrators and their preconditioner are resolved and printed", "[scene]") {
+  const scene::Scene s = parse("[numerics]\nintegrator = \"ros2\"\n" + capsule);
+  CHECK(s.numerics.precondition_every == 20);
+  CHECK_THAT(scene::describe(s), Contains("integrator ros2") && Contains("per-cell preconditioner rebuilt every 20 steps"));
+  const scene::Scene e = parse("[numerics]\nintegrator = \"semi-implicit\"\nprecondition_every = 0\n" + capsule);
+  CHECK_THAT(scene::describe(e), Contains("no preconditioner"));
+  CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"ros2\"\n[[cell]]\nmodel = \"rigid\"\n"),
+                    Contains("deformable cells with viscosity_ratio 1 only"));
 }
 
 TEST_CASE("Scene: cells crossing a wall and overlapping cells are refused with the fix", "[scene]") {
