@@ -278,7 +278,8 @@ int run(const Args& args) {
   const double t_start = sim.time();
   long steps_here = 0;
   bool stopped = false;
-  while (sim.time() < t_end - 1e-12 * std::max(1.0, t_end)) {
+  const auto at_end = [&] { return sim.time() >= t_end - 1e-12 * std::max(1.0, t_end); };
+  while (!at_end()) {
     const double until = std::min({next_out, next_ck, next_sf, t_end});
     const bool lands = sim.time() + sim.next_dt() >= until - 1e-9 * sim.next_dt();
     const std::vector<CellRow> before = lands ? local_rows(false) : std::vector<CellRow>{};
@@ -288,8 +289,7 @@ int run(const Args& args) {
     }
     ++steps_here;
     log::StageScope in_output(output);
-    const bool at_end = sim.time() >= t_end - 1e-12 * std::max(1.0, t_end);  // the loop's own end test
-    if (sim.time() >= next_out - 1e-9 * sim.last_dt() || at_end) {
+    if (sim.time() >= next_out - 1e-9 * sim.last_dt() || at_end()) {
       write_row(local_rows(), before.empty() ? local_rows(false) : before, sim.last_dt());
       next_out += every;
       if (rank == 0) {
@@ -301,7 +301,7 @@ int run(const Args& args) {
                      sim.steps(), sim.last_dt(), its, el, left);
       }
     }
-    if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (at_end && s.output.surfaces)) {
+    if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (at_end() && s.output.surfaces)) {
       if (sim.time() >= next_sf - 1e-9 * sim.last_dt()) next_sf += sf_every;
       write_surfaces();
     }

@@ -27,7 +27,7 @@ RunModel build(const Scene& s, MPI_Comm comm) {
   d.near_singular = s.numerics.near_singular;
   if (s.walls == "two" && s.numerics.wall_order != p) d.q_wall = s.numerics.wall_order;
   m.solver = std::make_unique<solver::VelocitySolver>(*m.kernel, solver::ShearFlow{s.shear_rate}, d, comm);
-  if (s.numerics.integrator == "semi-implicit" || s.numerics.integrator == "ros2")
+  if (s.numerics.semi_implicit())
     m.linear = std::make_unique<solver::VelocitySolver>(*m.kernel, solver::ShearFlow{0.0}, d, comm);
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
@@ -67,7 +67,7 @@ solver::SimulationOptions simulation_options(const Scene& s) {
   o.dt = s.numerics.dt;
   if (s.numerics.integrator == "heun") o.stepper = solver::SimulationOptions::Stepper::Heun2;
   else if (s.numerics.integrator == "rk4") o.stepper = solver::SimulationOptions::Stepper::Classic4;
-  else if (s.numerics.integrator == "semi-implicit" || s.numerics.integrator == "ros2") {
+  else if (s.numerics.semi_implicit()) {
     o.stepper = solver::SimulationOptions::Stepper::SemiImplicit;
     o.semi.order = s.numerics.integrator == "ros2" ? 2 : 1;
     o.semi.precondition_every = s.numerics.precondition_every;

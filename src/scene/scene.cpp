@@ -341,7 +341,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.numerics.kernel_cache = num.text("kernel_cache", "");
   s.numerics.wall_order = num.integer("wall_order", s.numerics.p, 2, s.numerics.p);
   s.numerics.precondition_every = num.integer("precondition_every", 20, 0, 1000000);
-  if (num.has("precondition_every") && s.numerics.integrator != "semi-implicit" && s.numerics.integrator != "ros2")
+  if (num.has("precondition_every") && !s.numerics.semi_implicit())
     num.fail("precondition_every", "applies to the semi-implicit integrators only (integrator = \"semi-implicit\" or \"ros2\")");
   if (s.walls != "two" && (num.has("kernel") || num.has("kernel_tol") || num.has("kernel_cache") || num.has("wall_order")))
     num.fail(num.has("kernel")       ? "kernel"
@@ -452,7 +452,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       num.fail("p", "RBC shapes need p >= 6 (the Evans-Fung surface has degree 5)");
     s.cells.push_back(cc);
   }
-  if (s.numerics.integrator == "semi-implicit" || s.numerics.integrator == "ros2")
+  if (s.numerics.semi_implicit())
     for (const auto& c : s.cells)
       if (c.model == "rigid" || c.viscosity_ratio != 1.0)
         num.fail("integrator", "the semi-implicit scheme handles deformable cells with viscosity_ratio 1 only; "
@@ -532,7 +532,7 @@ std::string describe(const Scene& s) {
   o << "numerics: p = " << s.numerics.p << ", evaluation grids of order " << s.numerics.p * s.numerics.upsample
     << ", integrator " << s.numerics.integrator << ", dt = " << s.numerics.dt;
   if (s.numerics.integrator == "adaptive") o << ", tolerance " << s.numerics.tolerance;
-  if (s.numerics.integrator == "semi-implicit" || s.numerics.integrator == "ros2") {
+  if (s.numerics.semi_implicit()) {
     if (s.numerics.precondition_every > 0)
       o << ", per-cell preconditioner rebuilt every " << s.numerics.precondition_every << " steps";
     else

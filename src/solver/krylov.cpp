@@ -5,19 +5,24 @@
 namespace bics::solver {
 
 namespace {
-using Apply = std::function<void(const double*, double*)>;
-
-PetscErrorCode shell_mult(Mat A, Vec in, Vec out) {
+// out = m(in) on the vectors' local arrays: the MatShell's product and the PCShell's application
+PetscErrorCode call(const LinearMap& m, Vec in, Vec out) {
   PetscFunctionBeginUser;
-  Apply* apply = nullptr;
-  PetscCall(MatShellGetContext(A, &apply));
   const PetscScalar* a = nullptr;
   PetscScalar* b = nullptr;
   PetscCall(VecGetArrayRead(in, &a));
   PetscCall(VecGetArray(out, &b));
-  (*apply)(a, b);
+  m(a, b);
   PetscCall(VecRestoreArray(out, &b));
   PetscCall(VecRestoreArrayRead(in, &a));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode shell_mult(Mat A, Vec in, Vec out) {
+  PetscFunctionBeginUser;
+  LinearMap* m = nullptr;
+  PetscCall(MatShellGetContext(A, &m));
+  PetscCall(call(*m, in, out));
   PetscFunctionReturn(0);
 }
 
@@ -25,13 +30,7 @@ PetscErrorCode shell_pc(PC pc, Vec in, Vec out) {
   PetscFunctionBeginUser;
   LinearMap* m = nullptr;
   PetscCall(PCShellGetContext(pc, &m));
-  const PetscScalar* a = nullptr;
-  PetscScalar* b = nullptr;
-  PetscCall(VecGetArrayRead(in, &a));
-  PetscCall(VecGetArray(out, &b));
-  (*m)(a, b);
-  PetscCall(VecRestoreArray(out, &b));
-  PetscCall(VecRestoreArrayRead(in, &a));
+  PetscCall(call(*m, in, out));
   PetscFunctionReturn(0);
 }
 
@@ -43,7 +42,7 @@ void check(PetscErrorCode e) {
 KrylovResult gmres_solve(MPI_Comm comm, const char* prefix, PetscInt nloc, const LinearMap& apply,
                          const std::vector<double>& b, std::vector<double>& x, double rtol, int max_it,
                          const LinearMap* precondition) {
-  Apply op = apply;
+  LinearMap op = apply;
   LinearMap pm = precondition ? *precondition : LinearMap();
   Mat A;
   Vec bv, xv;

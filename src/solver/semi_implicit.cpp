@@ -1,8 +1,8 @@
 #include "bics/solver/semi_implicit.hpp"
 
-#include "bics/solver/krylov.hpp"
-
 #include <cmath>
+
+#include "bics/solver/krylov.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 
@@ -17,6 +17,11 @@ std::vector<sh::ShVector> unpack(const double* a, std::size_t n, int p) {
     for (int c = 0; c < 3; ++c)
       std::copy_n(a + i * per_cell(p) + c * 2 * sh::num_lm(p), 2 * sh::num_lm(p), reinterpret_cast<double*>(v[i][c].c.data()));
   return v;
+}
+// y += a x, cell by cell
+void axpy(double a, const std::vector<sh::ShVector>& x, std::vector<sh::ShVector>& y) {
+  for (std::size_t i = 0; i < y.size(); ++i)
+    for (int k = 0; k < 3; ++k) y[i][k].c += a * x[i][k].c;
 }
 void pack(const std::vector<sh::ShVector>& v, double* a, int p) {
   for (std::size_t i = 0; i < v.size(); ++i)
@@ -66,7 +71,6 @@ void SemiImplicit::build_preconditioner(double c, const std::vector<sh::ShVector
       }
     }
     since_build_ = 0;
-    ++builds_;
   }
   // the loads' Jacobians (cheap: one load per column, all cells at once), every step
   std::vector<double> eps(n);
@@ -116,8 +120,7 @@ void SemiImplicit::step(double dt, std::vector<sh::ShVector>& x) {
     if (vn > 0) {
       const double eps = 1e-7 * (1.0 + std::sqrt(xn)) / std::sqrt(vn);
       std::vector<sh::ShVector> xe = x;
-      for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k < 3; ++k) xe[i][k].c += eps * v[i][k].c;
+      axpy(eps, v, xe);
       std::vector<sh::ShVector> Jv = model_.loads(xe);
       for (std::size_t i = 0; i < n; ++i)
         for (int k = 0; k < 3; ++k) Jv[i][k].c = (Jv[i][k].c - f0[i][k].c) / eps;
@@ -150,19 +153,16 @@ void SemiImplicit::step(double dt, std::vector<sh::ShVector>& x) {
   };
   const std::vector<sh::ShVector> k1 = solve(u0);
   if (o_.order == 1) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k) x[i][k].c += dt * k1[i][k].c;
+    axpy(dt, k1, x);
     return;
   }
   std::vector<sh::ShVector> x1 = x;
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) x1[i][k].c += dt * k1[i][k].c;
+  axpy(dt, k1, x1);
   std::vector<sh::ShVector> r2 = model_.velocity(x1);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) r2[i][k].c -= 2.0 * k1[i][k].c;
+  axpy(-2.0, k1, r2);
   const std::vector<sh::ShVector> k2 = solve(r2);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) x[i][k].c += dt * (1.5 * k1[i][k].c + 0.5 * k2[i][k].c);
+  axpy(1.5 * dt, k1, x);
+  axpy(0.5 * dt, k2, x);
 }
 
 }  // namespace bics::solver

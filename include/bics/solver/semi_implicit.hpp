@@ -38,8 +38,6 @@ class SemiImplicit {
   void step(double dt, std::vector<sh::ShVector>& x);
   /// GMRES iterations of the last step (both stages for ROS2).
   int last_iterations() const { return iterations_; }
-  /// Builds of the cells' single-layer matrices so far.
-  int builds() const { return builds_; }
 
  private:
   void build_preconditioner(double dt, const std::vector<sh::ShVector>& x, const std::vector<sh::ShVector>& f0);
@@ -51,7 +49,7 @@ class SemiImplicit {
   std::unique_ptr<VelocitySolver> self_;  // single-cell solver for the preconditioner's blocks
   std::vector<Eigen::MatrixXd> single_layers_;  // per cell: its own single layer, load -> velocity coefficients
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> blocks_;
-  int since_build_ = 0, builds_ = 0;
+  int since_build_ = 0;  // steps since the single-layer matrices were built
   int iterations_ = 0;
 };
 

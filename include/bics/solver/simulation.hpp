@@ -48,7 +48,7 @@ class Simulation {
   double next_dt() const { return dt_; }
   const std::vector<double>& initial_volumes() const { return V0_; }
   const std::vector<double>& initial_areas() const { return A0_; }
-  /// The semi-implicit stepper (null for the explicit ones): its GMRES iterations and preconditioner builds.
+  /// The semi-implicit stepper (null for the explicit ones): its GMRES iterations.
   const SemiImplicit* semi_implicit() const { return semi_.get(); }
   /// Continues a run from a checkpoint: state, time, step count, next dt and the initial volumes and
   /// areas the drift is measured against.
