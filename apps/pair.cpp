@@ -1,10 +1,11 @@
 // bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA]
-//           [--bending KB] [--p P] [--wall-order Q] [--integrator rk4|heun] [--dt DT] [--gmres-rtol E] [--t-max T] [--window T] [--tol V]
+//           [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q]
+//           [--integrator rk4|heun|semi-implicit|ros2] [--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--window T] [--tol V]
 //           [--dx-rel X] [--box Ly,Lz]
 //
 // The pair-interaction study between two walls (issue: blood-crystal physics). For each gap W two
-// cells start on the mid-plane: capsules (reduced volume 0.98, neo-Hookean, capillary number CA in
-// G_s units, axis along the flow), RBCs (reduced volume 0.64, the same law with the reduced bending
+// cells start on the mid-plane: capsules (reduced volume 0.98, neo-Hookean or Skalak with area
+// dilation C, capillary number CA in G_s units, axis along the flow), RBCs (reduced volume 0.64, the same law with the reduced bending
 // modulus KB, lying flat: axis normal to the walls) or rigid spheres (the control: no migration,
 // no membrane); they start at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in a laterally unbounded
 // gap or a periodic box Ly x Lz (then dZ is the minimum image), and are advanced until the separation is stationary: dZ and dX each
@@ -35,7 +36,8 @@ namespace fs = std::filesystem;
 namespace {
 const char* pair_usage =
     "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
-    "[--bending KB] [--p P] [--wall-order Q] [--integrator rk4|heun] [--dt DT] [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--dx-rel X] [--rule range|mean] [--box Ly,Lz]";
+    "[--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q] [--integrator rk4|heun|semi-implicit|ros2] "
+    "[--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--dx-rel X] [--rule range|mean] [--box Ly,Lz]";
 
 std::vector<double> parse_list(const std::string& key, const std::string& v) {
   std::vector<double> out;
@@ -81,13 +83,14 @@ Window window_stats(const std::vector<Point>& orbit, double t0, double t1) {
 int pair(const Args& args) {
   std::string out_dir = "out/pair";
   std::vector<double> gaps = {2.9, 3.5, 4.0, 5.0, 6.0};
-  std::string model = "capsule", integrator = "rk4";
+  std::string model = "capsule", integrator = "rk4", law = "neo-hookean";
   double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, bending = -1.0, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
   double dx_rel = 0.05;
   std::string rule = "range";
   double gmres_rtol = 1e-10;
   bool ca_given = false;
-  int p = 6, wall_order = 0;  // 0: p
+  double C = -1.0;  // Skalak's area dilation; < 0: the seed's 200
+  int p = 6, wall_order = 0, precondition_every = 0;  // 0: p; 0: the scene's default
   std::vector<double> box;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -101,6 +104,9 @@ int pair(const Args& args) {
     else if (a == "--dx0") dx0 = parse_value(a, value());
     else if (a == "--model") model = value();
     else if (a == "--ca") Ca = parse_value(a, value()), ca_given = true;
+    else if (a == "--law") law = value();
+    else if (a == "--c") C = parse_value(a, value());
+    else if (a == "--precondition-every") precondition_every = int(parse_value(a, value()));
     else if (a == "--bending") bending = parse_value(a, value());
     else if (a == "--p") p = int(parse_value(a, value()));
     else if (a == "--wall-order") wall_order = int(parse_value(a, value()));
@@ -120,8 +126,18 @@ int pair(const Args& args) {
   require(model == "capsule" || model == "rbc" || model == "rigid",
           "--model must be capsule, rbc or rigid (got '" + model + "')");
   require(gmres_rtol > 0 && gmres_rtol <= 1e-2, "--gmres-rtol must lie in (0, 1e-2] (rigid spheres only solve with GMRES)");
-  require(integrator == "rk4" || integrator == "heun", "--integrator must be rk4 or heun (got '" + integrator + "')");
-  require(model != "rigid" || (!ca_given && bending < 0), "--ca and --bending do not apply to rigid spheres; remove them");
+  const bool semi_implicit = integrator == "semi-implicit" || integrator == "ros2";
+  require(integrator == "rk4" || integrator == "heun" || semi_implicit,
+          "--integrator must be rk4, heun, semi-implicit or ros2 (got '" + integrator + "')");
+  require(precondition_every == 0 || semi_implicit,
+          "--precondition-every applies to --integrator semi-implicit or ros2 only; remove it");
+  require(precondition_every >= 0, "--precondition-every must be a positive number of steps");
+  require(model != "rigid" || (!ca_given && bending < 0 && law == "neo-hookean" && C < 0),
+          "--ca, --law, --c and --bending do not apply to rigid spheres; remove them");
+  require(!semi_implicit || model != "rigid", "rigid spheres have no membrane to step implicitly; use --integrator rk4 or heun");
+  require(law == "neo-hookean" || law == "skalak", "--law must be neo-hookean or skalak (got '" + law + "')");
+  require(C < 0 || law == "skalak", "--c is Skalak's area dilation; add --law skalak or remove it");
+  if (law == "skalak" && C < 0) C = 200.0;  // the seed's C = kappa_alpha/kappa_s
   require(wall_order == 0 || (wall_order >= 2 && wall_order <= p),
           "--wall-order must lie in [2, p] (p = " + std::to_string(p) + "); leave it out for p");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
@@ -171,17 +187,21 @@ int pair(const Args& args) {
     for (int s : {-1, 1}) {
       sc << "[[cell]]\nmodel = \"" << model << "\"\n";
       if (model == "capsule") sc << "reduced_volume = 0.98\n";
-      if (model != "rigid") sc << "law = \"neo-hookean\"\nCa = " << Ca << "\nbending = " << bending << "\n";
+      if (model != "rigid") {
+        sc << "law = \"" << law << "\"\nCa = " << Ca << "\nbending = " << bending << "\n";
+        if (law == "skalak") sc << "C = " << C << "\n";
+      }
       sc << "axis = " << (model == "rbc" ? "[1.0, 0.0, 0.0]" : "[0.0, 0.0, 1.0]") << "\ncenter = [" << s * dx0 << ", 0.0, "
          << s * 0.5 * dz0 * W << "]\n";
     }
     sc << "[numerics]\np = " << p << "\nupsample = 2\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\ngmres_rtol = " << gmres_rtol << "\nt_end = " << t_max << "\n";
     if (wall_order > 0) sc << "wall_order = " << wall_order << "\n";
+    if (precondition_every > 0) sc << "precondition_every = " << precondition_every << "\n";
     const scene::Scene s = scene::parse_scene(sc.str(), "pair W = " + std::to_string(W));
     scene::RunModel m = scene::build(s, comm);
     solver::SimulationOptions sim_options = scene::simulation_options(s);
     sim_options.first_cell = m.first;
-    solver::Simulation sim(*m.model, m.initial, sim_options);
+    solver::Simulation sim(*m.model, m.initial, sim_options, m.linear.get());
     const sh::ShTransform tp(p);
     auto centroids = [&]() {
       std::vector<double> local;

@@ -120,6 +120,17 @@ set_tests_properties("cli:pair-rigid-short" PROPERTIES ENVIRONMENT "${BICS_TEST_
 add_test(NAME "cli:pair-rigid-no-ca" COMMAND bics pair --model rigid --ca 0.1)
 set_tests_properties("cli:pair-rigid-no-ca" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "do not apply to rigid spheres")
+# the seed's Skalak membrane (C = 200) in semi-implicit ROS2 steps, and the options it refuses
+add_test(NAME "cli:pair-skalak-short" COMMAND bash -c "rm -rf pair-skalak-short && $<TARGET_FILE:bics> pair -o pair-skalak-short --gaps 3 --law skalak --integrator ros2 --dt 0.02 --t-max 0.3 --window 0.1 && grep -q '^3,3[.][0-9]*,1[.]2' pair-skalak-short/pair.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli:pair-skalak-short" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "W = 3 R: dZ0 = 3[.][0-9]+ R = 1[.]2[0-9]+ W, dX0 = [+]0[.]05[0-9]* R after 0[.]3 strain units")
+add_test(NAME "cli:pair-c-needs-skalak" COMMAND bics pair --c 100)
+set_tests_properties("cli:pair-c-needs-skalak" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "--c is Skalak's area dilation; add --law skalak")
+add_test(NAME "cli:pair-rigid-not-implicit" COMMAND bics pair --model rigid --integrator ros2)
+set_tests_properties("cli:pair-rigid-not-implicit" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "rigid spheres have no membrane to step implicitly")
 add_test(NAME "cli:pair-bad-model" COMMAND bics pair --model blob)
 set_tests_properties("cli:pair-bad-model" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "--model must be capsule, rbc or rigid")
