@@ -88,7 +88,7 @@ int pair(const Args& args) {
   double dx_rel = 0.05;
   std::string rule = "range";
   double gmres_rtol = 1e-10;
-  bool ca_given = false;
+  bool ca_given = false, rtol_given = false;
   double C = -1.0;  // Skalak's area dilation; < 0: the seed's 200
   int p = 6, wall_order = 0, precondition_every = 0;  // 0: p; 0: the scene's default
   std::vector<double> box;
@@ -111,7 +111,7 @@ int pair(const Args& args) {
     else if (a == "--p") p = int(parse_value(a, value()));
     else if (a == "--wall-order") wall_order = int(parse_value(a, value()));
     else if (a == "--integrator") integrator = value();
-    else if (a == "--gmres-rtol") gmres_rtol = parse_value(a, value());
+    else if (a == "--gmres-rtol") gmres_rtol = parse_value(a, value()), rtol_given = true;
     else if (a == "--dt") dt = parse_value(a, value());
     else if (a == "--t-max") t_max = parse_value(a, value());
     else if (a == "--window") window = parse_value(a, value());
@@ -125,7 +125,7 @@ int pair(const Args& args) {
   }
   require(model == "capsule" || model == "rbc" || model == "rigid",
           "--model must be capsule, rbc or rigid (got '" + model + "')");
-  require(gmres_rtol > 0 && gmres_rtol <= 1e-2, "--gmres-rtol must lie in (0, 1e-2] (rigid spheres only solve with GMRES)");
+  require(gmres_rtol > 0 && gmres_rtol <= 1e-2, "--gmres-rtol must lie in (0, 1e-2]");
   const bool semi_implicit = integrator == "semi-implicit" || integrator == "ros2";
   require(integrator == "rk4" || integrator == "heun" || semi_implicit,
           "--integrator must be rk4, heun, semi-implicit or ros2 (got '" + integrator + "')");
@@ -194,7 +194,9 @@ int pair(const Args& args) {
       sc << "axis = " << (model == "rbc" ? "[1.0, 0.0, 0.0]" : "[0.0, 0.0, 1.0]") << "\ncenter = [" << s * dx0 << ", 0.0, "
          << s * 0.5 * dz0 * W << "]\n";
     }
-    sc << "[numerics]\np = " << p << "\nupsample = 2\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\ngmres_rtol = " << gmres_rtol << "\nt_end = " << t_max << "\n";
+    sc << "[numerics]\np = " << p << "\nupsample = 2\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\nt_end = " << t_max << "\n";
+    // GMRES: rigid spheres' velocity solve (1e-10 unless given), the semi-implicit stages (the scene's 1e-8)
+    if (model == "rigid" || rtol_given) sc << "gmres_rtol = " << gmres_rtol << "\n";
     if (wall_order > 0) sc << "wall_order = " << wall_order << "\n";
     if (precondition_every > 0) sc << "precondition_every = " << precondition_every << "\n";
     const scene::Scene s = scene::parse_scene(sc.str(), "pair W = " + std::to_string(W));

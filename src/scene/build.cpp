@@ -71,6 +71,7 @@ solver::SimulationOptions simulation_options(const Scene& s) {
     o.stepper = solver::SimulationOptions::Stepper::SemiImplicit;
     o.semi.order = s.numerics.integrator == "ros2" ? 2 : 1;
     o.semi.precondition_every = s.numerics.precondition_every;
+    o.semi.gmres_rtol = s.numerics.gmres_rtol;
   }
   else {
     o.stepper = solver::SimulationOptions::Stepper::Adaptive23;

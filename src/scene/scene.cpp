@@ -334,7 +334,10 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.numerics.dt = num.number("dt", 0.005 / T, 0.0, 10.0 / T, true) * T;
   s.numerics.tolerance = num.number("tolerance", 1e-4, 0.0, 0.1, true);
   s.numerics.t_end = num.number("t_end", 1.0 / T, 0.0, 1e7 / T, true) * T;
-  s.numerics.gmres_rtol = num.number("gmres_rtol", 1e-10, 0.0, 1e-2, true);
+  // GMRES of the scene's linear solves: the velocity (viscosity contrast, rigid particles) to
+  // 1e-10, or the semi-implicit stages (deformable cells without contrast only) to 1e-8, well
+  // below the steps' own error
+  s.numerics.gmres_rtol = num.number("gmres_rtol", s.numerics.semi_implicit() ? 1e-8 : 1e-10, 0.0, 1e-2, true);
   s.numerics.near_singular = num.boolean("near_singular", true);
   s.numerics.kernel = num.choice("kernel", "fast", {"fast", "exact"});
   s.numerics.kernel_tol = num.number("kernel_tol", 1e-6, 1e-11, 1e-3, false);
@@ -509,7 +512,10 @@ std::vector<std::string> active_effects(const Scene& s) {
   if (contrast) e.push_back("viscosity contrast (double layer, GMRES)");
   if (rigid) e.push_back("rigid particles (completed double layer, GMRES)");
   if (s.cells.size() > 1) e.push_back("cell-cell interactions (" + std::to_string(s.cells.size()) + " cells)");
-  if (!contrast && !rigid) e.push_back("no linear solve: every velocity is an explicit integral");
+  if (s.numerics.semi_implicit())
+    e.push_back("a linear solve per step: the semi-implicit stages (GMRES, rtol " + fmt(s.numerics.gmres_rtol) +
+                (s.numerics.precondition_every > 0 ? ", per-cell preconditioner)" : ", no preconditioner)"));
+  else if (!contrast && !rigid) e.push_back("no linear solve: every velocity is an explicit integral");
   return e;
 }
 

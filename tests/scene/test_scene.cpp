@@ -1,6 +1,7 @@
 // Scene parsing and validation: every bad input gets one message naming file, line, key and fix.
 #include <catch2/catch.hpp>
 
+#include "bics/scene/build.hpp"
 #include "bics/scene/scene.hpp"
 #include "bics/util/error.hpp"
 
@@ -72,6 +73,14 @@ TEST_CASE("Scene: the semi-implicit integrators and their preconditioner are res
   const scene::Scene s = parse("[numerics]\nintegrator = \"ros2\"\n" + capsule);
   CHECK(s.numerics.precondition_every == 20);
   CHECK_THAT(scene::describe(s), Contains("integrator ros2") && Contains("per-cell preconditioner rebuilt every 20 steps"));
+  // the stages' GMRES: 1e-8 unless given, said among the active effects (not "no linear solve")
+  CHECK(s.numerics.gmres_rtol == 1e-8);
+  CHECK(scene::simulation_options(s).semi.gmres_rtol == 1e-8);
+  CHECK_THAT(scene::describe(s), Contains("a linear solve per step: the semi-implicit stages (GMRES, rtol 1e-08") &&
+                                     !Contains("no linear solve"));
+  const scene::Scene t = parse("[numerics]\nintegrator = \"ros2\"\ngmres_rtol = 1e-10\n" + capsule);
+  CHECK(scene::simulation_options(t).semi.gmres_rtol == 1e-10);
+  CHECK(parse(capsule).numerics.gmres_rtol == 1e-10);
   const scene::Scene e = parse("[numerics]\nintegrator = \"semi-implicit\"\nprecondition_every = 0\n" + capsule);
   CHECK_THAT(scene::describe(e), Contains("no preconditioner"));
   CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"ros2\"\n[[cell]]\nmodel = \"rigid\"\n"),
