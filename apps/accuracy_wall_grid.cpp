@@ -5,7 +5,9 @@
 // one beside them; lambda = 1, fast kernel at 1e-6), velocities with the smooth part summed on
 // the order-q grid, q = p ... p - 3, against q = p, for p = 6 ... pmax. error: the largest
 // velocity difference (the shear velocity at the walls is 1.45) and, as "cell-mean", that of the
-// cells' mean velocities; seconds: one solve (the best of three).
+// cells' mean velocities; seconds: one solve (the best of three). Last for each p, "no-walls": the
+// same solve with the free-space kernel (what a run without walls costs), its error column the
+// walls' own effect (the largest difference from the q = p velocities).
 #include "bics/kernels/two_wall.hpp"
 #include "bics/membrane/law.hpp"
 #include "bics/membrane/membrane.hpp"
@@ -50,6 +52,18 @@ int accuracy_wall_grid(const Args& args) {
       const std::string name = "wall-grid:p=" + std::to_string(p);
       table.add({name, "velocity", double(q), double(q), e, secs});
       table.add({name, "cell-mean", double(q), double(q), em, secs});
+    }
+    {
+      solver::Discretization d;
+      d.p = p;
+      d.q_smooth = d.q_singular = 2 * p;
+      const kernels::FreeSpaceKernel free_space;
+      solver::VelocitySolver vs(free_space, {1.0}, d, PETSC_COMM_SELF);
+      std::vector<kernels::Points> u;
+      const double secs = best_seconds([&] { u = vs.solve(x, f, std::vector<double>(3, 1.0)); }, 3);
+      double e = 0;
+      for (int k = 0; k < 3; ++k) e = std::max(e, (u[k] - ref[k]).cwiseAbs().maxCoeff());
+      table.add({"wall-grid:p=" + std::to_string(p), "no-walls", double(p), double(p), e, secs});
     }
   }
   return 0;

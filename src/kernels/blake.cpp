@@ -160,6 +160,37 @@ WallScalars blake_image_scalars(double rho, double xt, double xs, double wall_x,
   return w;
 }
 
+void add_blake_image_stokeslets(const Points& x, const Points& y, const Points& q, Points& u, const double* wall_x,
+                                const int* side, int walls) {
+  // The header's image terms applied to q in local axes (tangential 1, 2; normal n = side (x - x_w)),
+  // with v = M q = (q1, q2, -qn) and (v . grad) of the bracket written out:
+  //   u_i = -q_i/R - R_i (R.q)/R^3 + 2h { h [v_i/R^3 - 3 R_i (v.R)/R^5] - (v_i R_n + R_i v_n)/R^3
+  //                                       + 3 R_i R_n (v.R)/R^5 + delta_in (v.R)/R^3 }
+  for (Eigen::Index t = 0; t < x.rows(); ++t) {
+    double u0 = 0, u1 = 0, u2 = 0;
+    const double xt0 = x(t, 0), xt1 = x(t, 1), xt2 = x(t, 2);
+    for (int w = 0; w < walls; ++w) {
+      const double sd = side[w], tn = sd * (xt0 - wall_x[w]);
+      double a1 = 0, a2 = 0, an = 0;
+      for (Eigen::Index s = 0; s < y.rows(); ++s) {
+        const double h = sd * (y(s, 0) - wall_x[w]);
+        const double R1 = xt1 - y(s, 1), R2 = xt2 - y(s, 2), Rn = tn + h;
+        const double q1 = q(s, 1), q2 = q(s, 2), qn = sd * q(s, 0);
+        const double iR = 1.0 / std::sqrt(R1 * R1 + R2 * R2 + Rn * Rn), iR3 = iR * iR * iR, iR5 = iR3 * iR * iR;
+        const double Rq = R1 * q1 + R2 * q2 + Rn * qn, vR = R1 * q1 + R2 * q2 - Rn * qn;
+        // common factors of the terms in R_i and in v_i
+        const double cR = -Rq * iR3 + 2.0 * h * (-3.0 * h * vR * iR5 + qn * iR3 + 3.0 * Rn * vR * iR5);
+        const double cv = 2.0 * h * (h * iR3 - Rn * iR3);
+        a1 += -q1 * iR + cR * R1 + cv * q1;
+        a2 += -q2 * iR + cR * R2 + cv * q2;
+        an += -qn * iR + cR * Rn - cv * qn + 2.0 * h * vR * iR3;
+      }
+      u0 += sd * an, u1 += a1, u2 += a2;
+    }
+    u(t, 0) += u0, u(t, 1) += u1, u(t, 2) += u2;
+  }
+}
+
 BlakeKernel::BlakeKernel(double wall_x, int side) : xw_(wall_x), side_(side) {
   require(side == 1 || side == -1, "one-wall kernel: the fluid side must be +1 (x > wall) or -1 (x < wall)");
 }

@@ -87,15 +87,10 @@ void TwoWallKernel::regular_stresslet(const Points& x, const Points& y, const Po
 
 void TwoWallKernel::image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event("KernelTwoWallImages"));
-  // both images in scalar form (Blake's system is axisymmetric about the wall normal through the
-  // source), summed, then assembled once
-  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    const Eigen::Vector2d rho(a[1] - b[1], a[2] - b[2]);
-    const double r = rho.norm();
-    WallScalars s = blake_image_scalars(r, a[0], b[0], -0.5 * W_, 1, false);
-    s += blake_image_scalars(r, a[0], b[0], 0.5 * W_, -1, false);
-    return assemble_tensor(s, rho);
-  });
+  // both walls' Blake images, in Cartesian form applied to the loads directly
+  const double wall_x[2] = {-0.5 * W_, 0.5 * W_};
+  const int side[2] = {1, -1};
+  add_blake_image_stokeslets(x, y, q, u, wall_x, side, 2);
 }
 void TwoWallKernel::image_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
   log::Scope scope(log::event("KernelTwoWallImages"));

@@ -124,3 +124,25 @@ TEST_CASE("Blake: the value-only scalars equal those of the general image system
   INFO("largest relative difference " << worst);
   CHECK(worst < 1e-13);
 }
+
+TEST_CASE("Blake: the Cartesian image sum equals the image tensors applied to the loads", "[kernels]") {
+  // add_blake_image_stokeslets (both walls of a gap, the two-wall kernel's image part) against
+  // blake_tensor's regular part summed over sources, for targets and sources anywhere in the gap
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double W = 2.9, wall_x[2] = {-0.5 * W, 0.5 * W};
+  const int side[2] = {1, -1};
+  kernels::Points x(40, 3), y(60, 3), q(60, 3);
+  for (int i = 0; i < 40; ++i) x.row(i) << 0.499 * W * u(gen), 3.0 * u(gen), 3.0 * u(gen);
+  for (int i = 0; i < 60; ++i) y.row(i) << 0.499 * W * u(gen), 3.0 * u(gen), 3.0 * u(gen), q.row(i) << u(gen), u(gen), u(gen);
+  kernels::Points fast = kernels::Points::Zero(40, 3), ref = kernels::Points::Zero(40, 3);
+  kernels::add_blake_image_stokeslets(x, y, q, fast, wall_x, side, 2);
+  for (int t = 0; t < 40; ++t)
+    for (int s = 0; s < 60; ++s)
+      for (int w = 0; w < 2; ++w)
+        ref.row(t) += (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), wall_x[w], side[w], true) * q.row(s).transpose())
+                          .transpose();
+  const double err = (fast - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+  INFO("largest difference relative to the largest velocity " << err);
+  CHECK(err < 1e-13);
+}

@@ -34,6 +34,12 @@ std::array<Eigen::Matrix3d, 3> blake_stress(const Eigen::Vector3d& y, const Eige
 /// derivatives = false leaves g_rho and g_x zero (and is several times cheaper).
 WallScalars blake_image_scalars(double rho, double xt, double xs, double wall_x, int side, bool derivatives = true);
 
+/// u(x_t) += sum_s sum_w G^img_w(x_t, y_s) q_s: the image parts (G - S) of the walls w (planes
+/// x = wall_x[w], fluid on side[w]) summed over sources, in Cartesian form (one square root per
+/// pair and wall; no tensor is assembled). The sum the two-wall kernel's image part needs.
+void add_blake_image_stokeslets(const Points& x, const Points& y, const Points& q, Points& u, const double* wall_x,
+                                const int* side, int walls);
+
 class BlakeKernel : public Kernel {
  public:
   BlakeKernel(double wall_x, int side);
