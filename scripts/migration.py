@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Wall-induced migration between two walls (W = 3R): lateral velocity versus position.
 
-Runs one capsule (reduced volume 0.98, neo-Hookean at the seed's Ca = 0.15 in G_s units) started
-at x0 = 0.1 ... 0.5 and one rigid sphere at x0 = 0.1 ... 0.4 from the mid-plane (p = 6, upsample 2), with bics, and writes
+Runs one capsule (reduced volume 0.98, neo-Hookean at the seed's Ca = 0.15 in G_s units; and the
+same capsule with the seed's Skalak membrane, C = 200, in semi-implicit ROS2 steps) started at
+x0 = 0.1 ... 0.5 and one rigid sphere at x0 = 0.1 ... 0.4 from the mid-plane (p = 6, upsample 2), with bics, and writes
 OUT/migration.csv (model, x0, x_mean, v_lateral, volume_error, wall_seconds) and a plot
 OUT/migration.png. The lateral velocity is the slope of the centroid's x(t) after the first strain
 unit (the capsule's start-up transient).
@@ -34,6 +35,8 @@ surfaces = false
 MODELS = {
     "capsule": ('model = "capsule"\nreduced_volume = 0.98\nlaw = "neo-hookean"\nCa = 0.15\naxis = [0.0, 0.0, 1.0]',
                 'dt = 0.02\nt_end = 3.0', 1.0, (0.1, 0.2, 0.3, 0.4, 0.5)),
+    "capsule-skalak": ('model = "capsule"\nreduced_volume = 0.98\nlaw = "skalak"\nC = 200.0\nCa = 0.15\naxis = [0.0, 0.0, 1.0]',
+                       'integrator = "ros2"\ndt = 0.02\nt_end = 3.0', 1.0, (0.1, 0.2, 0.3, 0.4, 0.5)),
     "rigid": ('model = "rigid"', 'integrator = "heun"\ndt = 0.25\nt_end = 1.0', 0.0, (0.1, 0.2, 0.3, 0.4)),
 }
 
@@ -63,9 +66,10 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
-    for model, marker in (("capsule", "o-"), ("rigid", "s--")):
+    labels = {"capsule": "capsule, neo-Hookean", "capsule-skalak": "capsule, Skalak C = 200", "rigid": "rigid sphere"}
+    for model, marker in (("capsule", "o-"), ("capsule-skalak", "^-"), ("rigid", "s--")):
         r = [q for q in rows if q["model"] == model]
-        ax.plot([q["x_mean"] for q in r], [q["v_lateral"] for q in r], marker, label=model)
+        ax.plot([q["x_mean"] for q in r], [q["v_lateral"] for q in r], marker, label=labels[model])
     ax.axhline(0.0, color="0.6", lw=0.8)
     ax.set_xlabel("x / R (distance from the mid-plane; walls at 1.5)")
     ax.set_ylabel("lateral velocity / (shear rate R)")
