@@ -13,7 +13,8 @@ struct CommandHelp {
 
 const CommandHelp helps[] = {
     {"run",
-     "usage: bics run SCENE [-o DIR] [--overwrite | --resume] [--max-steps N] [PETSc options]\n"
+     "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT] [--max-steps N]\n"
+     "                [PETSc options]\n"
      "\n"
      "Runs the scene SCENE (TOML, docs/user-guide.md) and writes into DIR (default out/<scene name>):\n"
      "summary.json, diagnostics.csv, run.h5 + run.xmf (surfaces for ParaView) and checkpoints.\n"
@@ -22,6 +23,9 @@ const CommandHelp helps[] = {
      "  --overwrite     replace the outputs of an earlier run in DIR\n"
      "  --resume        continue from DIR's last checkpoint (also on another number of ranks; a\n"
      "                  later t_end continues a finished run, fixed steps go on with the scene's dt)\n"
+     "  --from FILE     start a new run in DIR from another run's checkpoint FILE: its time, shapes\n"
+     "                  (resampled to the scene's p) and reference volumes and areas; to go on at\n"
+     "                  another resolution or time step\n"
      "  --max-steps N   stop after N steps (a checkpoint is written; --resume goes on)\n"
      "\n"
      "Cells are shared among MPI ranks: mpirun -n 2 bics run SCENE. PETSc options such as\n"

@@ -1,4 +1,4 @@
-// bics run SCENE [-o DIR] [--overwrite | --resume] [--max-steps N] [PETSc options]
+// bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT] [--max-steps N] [PETSc options]
 //
 // Runs a scene and writes into DIR (default out/<scene name>):
 //   diagnostics.csv   time series, one row per output time (columns: docs/user-guide.md)
@@ -7,7 +7,10 @@
 //   checkpoint-*.h5   the last two checkpoints; --resume continues from the newest
 // A finished run (summary.json present) is never overwritten without --overwrite; an unfinished
 // one is continued with --resume. --max-steps N stops after N steps with a checkpoint (for batch
-// systems with wall-time limits). Nothing is written before the scene has been validated.
+// systems with wall-time limits). --from CHECKPOINT starts a new run (into DIR) from the shapes and
+// time of a checkpoint of another run, resampled to the scene's p (padded exactly when it is
+// higher, truncated when lower) and with that run's initial volumes and areas as reference: to
+// continue at another resolution or time step. Nothing is written before the scene has been validated.
 #include <petscsys.h>
 
 #include <chrono>
@@ -23,6 +26,7 @@
 #include "bics/surface/closest_point.hpp"
 #include "bics/io/surface_output.hpp"
 #include "bics/scene/build.hpp"
+#include "bics/sh/coeffs.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 #include "bics/util/mpi.hpp"
@@ -89,15 +93,20 @@ std::vector<fs::path> checkpoints(const fs::path& dir) {
 
 int run(const Args& args) {
   std::string scene_path, out_dir;
+  std::string from;  // --from: a checkpoint of another run to start from
   bool overwrite = false, resume = false;
   long max_steps = -1;
-  const std::string usage = "usage: bics run SCENE [-o DIR] [--overwrite | --resume] [--max-steps N]";
+  const std::string usage = "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT] [--max-steps N]";
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--output") {
       require(i + 1 < args.size(), "-o needs a directory; " + usage);
       out_dir = args[++i];
     } else if (a == "--overwrite") overwrite = true;
+    else if (a == "--from") {
+      require(i + 1 < args.size(), "--from needs a checkpoint file (checkpoint-*.h5 of another run); " + usage);
+      from = args[++i];
+    }
     else if (a == "--resume") resume = true;
     else if (a == "--max-steps") {
       require(i + 1 < args.size(), "--max-steps needs a number; " + usage);
@@ -116,12 +125,27 @@ int run(const Args& args) {
   }
   require(!scene_path.empty(), usage);
   require(!(overwrite && resume), "--overwrite and --resume exclude each other: continue a run or start it anew");
+  require(!(resume && !from.empty()),
+          "--resume and --from exclude each other: --resume continues the run in -o DIR, --from starts a new one from another run's checkpoint");
   const scene::Scene s = scene::load_scene(scene_path);  // validates; nothing written yet
+  io::Checkpoint start;  // --from: read and checked before anything is written
+  if (!from.empty()) {
+    require(fs::is_regular_file(from), "--from: no checkpoint file '" + from + "'");
+    start = io::read_checkpoint(from);
+    require(start.shapes.size() == s.cells.size(), "--from: " + from + " holds " + std::to_string(start.shapes.size()) +
+                                                        " cells, the scene " + std::to_string(s.cells.size()) +
+                                                        "; start from a checkpoint of a run of the same cells");
+    require(start.time < s.numerics.t_end, "--from: the checkpoint is at t = " + std::to_string(start.time) +
+                                               ", not before the scene's t_end; raise t_end");
+  }
   if (out_dir.empty()) out_dir = "out/" + fs::path(scene_path).stem().string();
   const fs::path dir(out_dir);
   const bool finished = fs::exists(dir / "summary.json");
   const auto ckpts = checkpoints(dir);
   if (resume) require(!ckpts.empty(), "--resume: " + out_dir + " holds no checkpoint to continue from");
+  if (!from.empty())
+    require(fs::weakly_canonical(fs::absolute(from).parent_path()) != fs::weakly_canonical(fs::absolute(dir)),
+            "--from: the checkpoint lies in the output directory " + out_dir + "; continue that run with --resume, or write the new one elsewhere with -o");
   if (finished && !overwrite && !resume)
     throw Error(out_dir + " holds a finished run; use --overwrite to replace it, -o for another directory, or --resume with a later t_end to continue it");
   if (!finished && !ckpts.empty() && !overwrite && !resume)
@@ -149,6 +173,20 @@ int run(const Args& args) {
     sim.restore(c.time, c.step, dt, std::vector<sh::ShVector>(c.shapes.begin() + rm.first, c.shapes.begin() + last),
                 std::vector<double>(c.initial_volumes.begin() + rm.first, c.initial_volumes.begin() + last),
                 std::vector<double>(c.initial_areas.begin() + rm.first, c.initial_areas.begin() + last));
+  }
+  if (!from.empty()) {
+    const int last = rm.first + int(rm.initial.size());
+    const int q = start.shapes[0][0].p;
+    if (rank == 0)
+      std::fprintf(stderr, "starting from %s at t = %g: shapes of order %d %s, dt = %g\n", from.c_str(), start.time, q,
+                   q == p ? "as they are" : q < p ? ("padded to p = " + std::to_string(p)).c_str()
+                                              : ("truncated to p = " + std::to_string(p)).c_str(),
+                   s.numerics.dt);
+    std::vector<sh::ShVector> x;
+    for (int i = rm.first; i < last; ++i) x.push_back(sh::resample(start.shapes[i], p));
+    sim.restore(start.time, start.step, s.numerics.dt, std::move(x),
+                std::vector<double>(start.initial_volumes.begin() + rm.first, start.initial_volumes.begin() + last),
+                std::vector<double>(start.initial_areas.begin() + rm.first, start.initial_areas.begin() + last));
   }
   if (rank == 0) {
     fs::create_directories(dir);

@@ -79,6 +79,8 @@ endforeach()
 add_test(NAME "cli:check-missing-file" COMMAND bics check ${PROJECT_SOURCE_DIR}/data/scenes/no-such-scene.toml)
 set_tests_properties("cli:check-missing-file" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" WILL_FAIL TRUE)
 # bics run end to end: outputs, no silent overwrite, resume (at np = 2) equal to the uninterrupted run
+add_test(NAME "cases:run-from" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/run_from.sh $<TARGET_FILE:bics>)
+set_tests_properties("cases:run-from" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}")
 add_test(NAME "cases:run-resume" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/run_resume.sh $<TARGET_FILE:bics> ${MPIEXEC_EXECUTABLE})
 set_tests_properties("cases:run-resume" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "run_resume: all checks passed")
