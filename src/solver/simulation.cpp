@@ -100,7 +100,9 @@ void Simulation::check_conservation() {
     if (std::abs(drift_[i].volume_error) > o_.volume_error_limit)
       throw Error("the run went unstable at t = " + std::to_string(t_) + " (step " + std::to_string(steps_) + "): cell " +
                   std::to_string(o_.first_cell + int(i) + 1) + " changed its volume by " + std::to_string(100 * drift_[i].volume_error) +
-                  (semi_ ? std::string("%; the semi-implicit step is too large for the membrane's nonlinearity: reduce dt")
+                  (semi_ ? std::string("%; either the semi-implicit step is too large for the membrane's nonlinearity (reduce dt) "
+                                     "or the shape is under-resolved (raise p; bics run --from a checkpoint continues at a "
+                                     "higher p): if a smaller dt goes wrong at the same time, it is p")
                          : std::string("%; the step is beyond the explicit stability limit of the membrane (stiff for large "
                                        "area moduli C and small Ca): reduce dt, or use the adaptive or a semi-implicit "
                                        "integrator")));
