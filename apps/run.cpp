@@ -248,6 +248,10 @@ int run(const Args& args) {
     }
     return gather_rows(rows, comm);
   };
+  // GMRES iterations of the last step: the velocity solve's, or the semi-implicit step's
+  auto gmres_iterations = [&] {
+    return sim.semi_implicit() ? sim.semi_implicit()->last_iterations() : rm.model->last_iterations();
+  };
   auto write_row = [&](const std::vector<CellRow>& now, const std::vector<CellRow>& before, double dt_last) {
     // two cells: the smallest distance between their surfaces (nearest images in a periodic box)
     double gap = 0.0;
@@ -261,7 +265,7 @@ int run(const Args& args) {
       }
     }
     if (rank != 0) return;
-    out << sim.time() << "," << sim.steps() << "," << dt_last << "," << rm.model->last_iterations();
+    out << sim.time() << "," << sim.steps() << "," << dt_last << "," << gmres_iterations();
     for (std::size_t i = 0; i < now.size(); ++i) {
       const CellRow& r = now[i];
       const double h = dt_last > 0 ? dt_last : 1.0;
@@ -333,10 +337,8 @@ int run(const Args& args) {
       if (rank == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_end - sim.time());
-        // GMRES: the velocity solve's iterations, or the semi-implicit step's
-        const int its = sim.semi_implicit() ? sim.semi_implicit()->last_iterations() : rm.model->last_iterations();
         std::fprintf(stderr, "t = %.4g / %.4g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n", sim.time(), t_end,
-                     sim.steps(), sim.last_dt(), its, el, left);
+                     sim.steps(), sim.last_dt(), gmres_iterations(), el, left);
       }
     }
     if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (at_end() && s.output.surfaces)) {

@@ -70,4 +70,8 @@ grep -q "lies in the output directory" bad4.log || { cat bad4.log; fail "the sam
 if "$bics" run p6.toml -o same --resume --from $ck > bad5.log 2>&1; then fail "--resume with --from was accepted"; fi
 grep -q "exclude each other" bad5.log || { cat bad5.log; fail "the --resume/--from message"; }
 for d in bad1 bad2 bad3; do [ ! -e $d ] || fail "a refused run wrote $d"; done
+# a semi-implicit run from the checkpoint: its rows count the GMRES iterations of its steps
+sed 's/^dt = 0.01/integrator = "ros2"\ndt = 0.01/; s/^t_end = 0.3/t_end = 0.25/' p6.toml > ros2.toml
+"$bics" run ros2.toml -o implicit --from $ck > implicit.log 2>&1 || { cat implicit.log; fail "a semi-implicit run --from"; }
+awk -F, 'NR > 2 && !($4 > 0) { exit 1 }' implicit/diagnostics.csv || fail "gmres_iterations counts the semi-implicit steps' iterations"
 echo "run_from: all checks passed"
