@@ -455,6 +455,22 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       num.fail("p", "RBC shapes need p >= 6 (the Evans-Fung surface has degree 5)");
     s.cells.push_back(cc);
   }
+  // Skalak membranes with a large area modulus alias on the upsample-2 grids: a single C = 200 red
+  // cell in unbounded shear goes unstable within two strain units at p = 8 and 10 (its shape's
+  // mirror asymmetry grows from round-off by 1e4 ... 1e9 between t = 1 and 2, docs/membrane.md),
+  // at p = 6 within a quarter of one, while upsample 3 holds it at p = 8. Upsample 2 is tested up
+  // to C = 10.
+  bool stiff_area = false;
+  for (const auto& c : s.cells) stiff_area = stiff_area || ((c.model == "rbc" || c.model == "capsule") && c.law == "skalak" && c.C > 10);
+  if (stiff_area && !num.has("upsample")) {
+    s.numerics.upsample = 3;
+    if (s.numerics.p * s.numerics.upsample > 128)
+      num.fail("p", "a Skalak membrane with C > 10 needs upsample 3, and p x 3 exceeds 128; lower p");
+  } else if (stiff_area && s.numerics.upsample < 3) {
+    s.notes.push_back("upsample = " + std::to_string(s.numerics.upsample) +
+                      " with a Skalak membrane of C > 10: its loads alias (a C = 200 red cell goes unstable within two "
+                      "strain units at upsample 2); the default for such cells is 3 (docs/membrane.md)");
+  }
   if (s.numerics.semi_implicit())
     for (const auto& c : s.cells)
       if (c.model == "rigid" || c.viscosity_ratio != 1.0)
@@ -571,6 +587,7 @@ std::string describe(const Scene& s) {
   }
   o << "active effects:\n";
   for (const auto& e : active_effects(s)) o << "  " << e << "\n";
+  for (const auto& n : s.notes) o << "note: " << n << "\n";
   return o.str();
 }
 

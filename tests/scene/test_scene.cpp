@@ -215,3 +215,15 @@ TEST_CASE("Scene: random placement in a periodic box fills the box, minimum-imag
   const std::string two = box + cell + "center = [0.0, 0.0, 12.0]\n" + cell + "center = [0.0, 0.0, -12.0]\n";
   CHECK_THROWS_WITH(parse(two), Contains("across the periodic box boundary"));
 }
+
+TEST_CASE("Scene: Skalak membranes with C > 10 default to upsample 3, and upsample 2 for them is noted", "[scene]") {
+  const std::string skalak = "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nCa = 0.15\n";
+  CHECK(parse("[numerics]\np = 8\n" + skalak + "C = 200.0\n").numerics.upsample == 3);
+  CHECK(parse("[numerics]\np = 8\n" + skalak + "C = 10.0\n").numerics.upsample == 2);
+  CHECK(parse(capsule).numerics.upsample == 2);
+  const scene::Scene s = parse("[numerics]\np = 8\nupsample = 2\n" + skalak + "C = 200.0\n");
+  CHECK(s.numerics.upsample == 2);
+  CHECK_THAT(scene::describe(s), Contains("note: upsample = 2 with a Skalak membrane of C > 10: its loads alias"));
+  CHECK_THAT(scene::describe(parse("[numerics]\np = 8\n" + skalak + "C = 200.0\n")), !Contains("note:"));
+  CHECK_THROWS_WITH(parse("[numerics]\np = 48\n" + skalak + "C = 200.0\n"), Contains("needs upsample 3, and p x 3 exceeds 128"));
+}

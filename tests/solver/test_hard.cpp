@@ -158,3 +158,31 @@ TEST_CASE("Two capsules crossing in shear at a minimum gap below 0.05 R", "[solv
   CHECK(-d.x() > 2 * 0.05);  // the crossing leaves the cells further apart across the streamlines
   CHECK(energy_max < 4.0 * energy_end);  // the compression while passing stays of the order of the steady deformation
 }
+
+TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsample 3; at 2 its aliased loads propel it",
+          "[solver][hard]") {
+  // one red cell (nu = 0.64, Skalak C = 200, the seed's Ca) at the origin of unbounded shear: by
+  // symmetry its centroid stays there. p = 6, ROS2 at dt = 0.01 for half a strain unit. The scene
+  // resolves upsample to 3 for such a membrane; with upsample = 2 the loads alias and the cell
+  // swims off (measured: 1.0 R by t = 0.25), at p = 8 and 10 within two strain units. (p = 6 is
+  // too coarse for this cell even at upsample 3, where the asymmetry grows slowly: a short check of
+  // the default; docs/membrane.md has the p = 8 runs.)
+  const std::string cell = "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nC = 200.0\nCa = 0.15\n"
+                           "bending = 0.0024\naxis = [1.0, 0.0, 0.0]\n";
+  auto drift = [&](const std::string& numerics, double& volume_error) {
+    const scene::Scene s = scene::parse_scene(cell + "[numerics]\np = 6\nintegrator = \"ros2\"\ndt = 0.01\n" + numerics, "stiff.toml");
+    scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
+    solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s), m.linear.get());
+    const sh::ShTransform tp(s.numerics.p);
+    while (sim.time() < 0.5 - 1e-9) sim.step(0.5);
+    volume_error = std::abs(sim.drift()[0].volume_error);
+    return surface::Surface(tp, sim.shapes()[0]).centroid().norm();
+  };
+  double dv3 = 0, dv2 = 0;
+  const double d3 = drift("", dv3), d2 = drift("upsample = 2\n", dv2);
+  INFO("centroid moved " << d3 << " R at the default upsample, " << d2 << " R at 2; volume errors " << dv3 << ", " << dv2);
+  CHECK(scene::parse_scene(cell, "stiff.toml").numerics.upsample == 3);
+  CHECK(d3 < 1e-6);
+  CHECK(dv3 < 1e-4);
+  CHECK(d2 > 0.1);
+}

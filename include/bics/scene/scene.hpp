@@ -67,6 +67,7 @@ struct Scene {
   double box_y = 0, box_z = 0;   // periodic box
   double shear_rate = 1.0;
   std::vector<CellConfig> cells;
+  std::vector<std::string> notes;  // advice on valid but risky settings, printed by describe()
   Numerics numerics;
   Output output;
 };
