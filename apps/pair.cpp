@@ -138,10 +138,9 @@ int pair(const Args& args) {
   require(law == "neo-hookean" || law == "skalak", "--law must be neo-hookean or skalak (got '" + law + "')");
   require(C < 0 || law == "skalak", "--c is Skalak's area dilation; add --law skalak or remove it");
   if (law == "skalak" && C < 0) C = 200.0;  // the seed's C = kappa_alpha/kappa_s
-  // upsample 2, except for red cells with a stiff Skalak membrane, whose loads alias there (the
-  // scene's default, docs/membrane.md); near-spherical Skalak capsules keep their mirror symmetry
-  // to 1e-10 over three strain units at upsample 2 (the migration runs, docs/validation.md)
-  const int upsample = model == "rbc" && law == "skalak" && C > 10 ? 3 : 2;
+  // upsample 2, except for a stiff Skalak membrane, whose loads alias there (the scene's default,
+  // docs/membrane.md: a C = 200 capsule pair at upsample 2 went unstable after 127 strain units)
+  const int upsample = law == "skalak" && C > 10 ? 3 : 2;
   require(wall_order == 0 || (wall_order >= 2 && wall_order <= p),
           "--wall-order must lie in [2, p] (p = " + std::to_string(p) + "); leave it out for p");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");

@@ -159,7 +159,7 @@ TEST_CASE("Two capsules crossing in shear at a minimum gap below 0.05 R", "[solv
   CHECK(energy_max < 4.0 * energy_end);  // the compression while passing stays of the order of the steady deformation
 }
 
-TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsample 3; at 2 its aliased loads propel it",
+TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsample 3, at 2 its aliased loads propel it",
           "[solver][hard]") {
   // one red cell (nu = 0.64, Skalak C = 200, the seed's Ca) at the origin of unbounded shear: by
   // symmetry its centroid stays there. p = 6, ROS2 at dt = 0.01 for half a strain unit. The scene
