@@ -138,9 +138,6 @@ int pair(const Args& args) {
   require(law == "neo-hookean" || law == "skalak", "--law must be neo-hookean or skalak (got '" + law + "')");
   require(C < 0 || law == "skalak", "--c is Skalak's area dilation; add --law skalak or remove it");
   if (law == "skalak" && C < 0) C = 200.0;  // the seed's C = kappa_alpha/kappa_s
-  // upsample 2, except for a stiff Skalak membrane, whose loads alias there (the scene's default,
-  // docs/membrane.md: a C = 200 capsule pair at upsample 2 went unstable after 127 strain units)
-  const int upsample = law == "skalak" && C > 10 ? 3 : 2;
   require(wall_order == 0 || (wall_order >= 2 && wall_order <= p),
           "--wall-order must lie in [2, p] (p = " + std::to_string(p) + "); leave it out for p");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
@@ -197,7 +194,9 @@ int pair(const Args& args) {
       sc << "axis = " << (model == "rbc" ? "[1.0, 0.0, 0.0]" : "[0.0, 0.0, 1.0]") << "\ncenter = [" << s * dx0 << ", 0.0, "
          << s * 0.5 * dz0 * W << "]\n";
     }
-    sc << "[numerics]\np = " << p << "\nupsample = " << upsample << "\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\nt_end = " << t_max << "\n";
+    // upsample: the scene's default (2, or 3 for a stiff Skalak membrane, whose loads alias at 2:
+    // docs/membrane.md; a C = 200 capsule pair at upsample 2 went unstable after 127 strain units)
+    sc << "[numerics]\np = " << p << "\nintegrator = \"" << integrator << "\"\ndt = " << dt << "\nt_end = " << t_max << "\n";
     // GMRES: rigid spheres' velocity solve (1e-10 unless given), the semi-implicit stages (the scene's 1e-8)
     if (model == "rigid" || rtol_given) sc << "gmres_rtol = " << gmres_rtol << "\n";
     if (wall_order > 0) sc << "wall_order = " << wall_order << "\n";

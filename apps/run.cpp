@@ -162,31 +162,26 @@ int run(const Args& args) {
   solver::Simulation sim(*rm.model, rm.initial, sim_options, rm.linear.get());
   const int p = s.numerics.p;
   const std::size_t ncells = s.cells.size();
-  if (resume) {
-    const io::Checkpoint c = io::read_checkpoint(ckpts.back().string());
-    const int last = rm.first + int(rm.initial.size());
-    // fixed steps continue with the scene's dt (a run that went unstable is resumed with a smaller
-    // one); the adaptive stepper with the step it had reached
-    const double dt = s.numerics.integrator == "adaptive" ? c.dt : s.numerics.dt;
-    if (rank == 0 && s.numerics.integrator != "adaptive" && std::abs(dt - c.dt) > 1e-12 * c.dt)
+  // --resume: this run's newest checkpoint, at the scene's p; --from: another run's, resampled to
+  // it. Fixed steps go on with the scene's dt (a run that went unstable is resumed with a smaller
+  // one); the adaptive stepper resumes with the step it had reached
+  if (resume || !from.empty()) {
+    const io::Checkpoint c = resume ? io::read_checkpoint(ckpts.back().string()) : start;
+    const bool adaptive = s.numerics.integrator == "adaptive";
+    const double dt = resume && adaptive ? c.dt : s.numerics.dt;
+    const int q = c.shapes[0][0].p;
+    if (rank == 0 && resume && !adaptive && std::abs(dt - c.dt) > 1e-12 * c.dt)
       std::fprintf(stderr, "resuming with the scene's dt = %g (the checkpoint's steps were %g)\n", dt, c.dt);
-    sim.restore(c.time, c.step, dt, std::vector<sh::ShVector>(c.shapes.begin() + rm.first, c.shapes.begin() + last),
-                std::vector<double>(c.initial_volumes.begin() + rm.first, c.initial_volumes.begin() + last),
-                std::vector<double>(c.initial_areas.begin() + rm.first, c.initial_areas.begin() + last));
-  }
-  if (!from.empty()) {
+    if (rank == 0 && !resume) {
+      const std::string how = q == p ? "as they are" : (q < p ? "padded" : "truncated") + std::string(" to p = ") + std::to_string(p);
+      std::fprintf(stderr, "starting from %s at t = %g: shapes of order %d %s, dt = %g\n", from.c_str(), c.time, q, how.c_str(), dt);
+    }
     const int last = rm.first + int(rm.initial.size());
-    const int q = start.shapes[0][0].p;
-    if (rank == 0)
-      std::fprintf(stderr, "starting from %s at t = %g: shapes of order %d %s, dt = %g\n", from.c_str(), start.time, q,
-                   q == p ? "as they are" : q < p ? ("padded to p = " + std::to_string(p)).c_str()
-                                              : ("truncated to p = " + std::to_string(p)).c_str(),
-                   s.numerics.dt);
     std::vector<sh::ShVector> x;
-    for (int i = rm.first; i < last; ++i) x.push_back(sh::resample(start.shapes[i], p));
-    sim.restore(start.time, start.step, s.numerics.dt, std::move(x),
-                std::vector<double>(start.initial_volumes.begin() + rm.first, start.initial_volumes.begin() + last),
-                std::vector<double>(start.initial_areas.begin() + rm.first, start.initial_areas.begin() + last));
+    // on --resume a checkpoint of another order is refused by restore (run.h5's mesh is fixed)
+    for (int i = rm.first; i < last; ++i) x.push_back(resume ? c.shapes[i] : sh::resample(c.shapes[i], p));
+    sim.restore(c.time, c.step, dt, std::move(x), std::vector<double>(c.initial_volumes.begin() + rm.first, c.initial_volumes.begin() + last),
+                std::vector<double>(c.initial_areas.begin() + rm.first, c.initial_areas.begin() + last));
   }
   if (rank == 0) {
     fs::create_directories(dir);
