@@ -23,6 +23,13 @@ void axpy(double a, const std::vector<sh::ShVector>& x, std::vector<sh::ShVector
   for (std::size_t i = 0; i < y.size(); ++i)
     for (int k = 0; k < 3; ++k) y[i][k].c += a * x[i][k].c;
 }
+// sum of the squared coefficients of all cells (the FD step's scale)
+double squared_norm(const std::vector<sh::ShVector>& v) {
+  double s = 0;
+  for (const auto& cell : v)
+    for (const auto& cc : cell) s += cc.c.squaredNorm();
+  return s;
+}
 void pack(const std::vector<sh::ShVector>& v, double* a, int p) {
   for (std::size_t i = 0; i < v.size(); ++i)
     for (int c = 0; c < 3; ++c)
@@ -107,15 +114,11 @@ void SemiImplicit::step(double dt, std::vector<sh::ShVector>& x) {
   const std::vector<sh::ShVector> f0 = model_.loads(x);
   const std::vector<Body> bodies(n, Body::fluid());
   const sh::ShTransform tp(p);
-  double xn = 0;
-  for (const auto& cell : x)
-    for (const auto& cc : cell) xn += cc.c.squaredNorm();
+  const double xn = squared_norm(x);
   // (I - c S_n J_n) v, with J_n v by a forward difference scaled to the size of v
   auto apply = [&](const double* in, double* out) {
     const std::vector<sh::ShVector> v = unpack(in, n, p);
-    double vn = 0;
-    for (const auto& cell : v)
-      for (const auto& cc : cell) vn += cc.c.squaredNorm();
+    const double vn = squared_norm(v);
     std::vector<sh::ShVector> r = v;
     if (vn > 0) {
       const double eps = 1e-7 * (1.0 + std::sqrt(xn)) / std::sqrt(vn);
