@@ -286,10 +286,7 @@ int pair(const Args& args) {
     const bool continued = fs::exists(state_path(W));
     if (continued) {
       const io::Checkpoint c = io::read_checkpoint(state_path(W).string());
-      const int last = m.first + int(m.initial.size());
-      sim.restore(c.time, c.step, c.dt, std::vector<sh::ShVector>(c.shapes.begin() + m.first, c.shapes.begin() + last),
-                  std::vector<double>(c.initial_volumes.begin() + m.first, c.initial_volumes.begin() + last),
-                  std::vector<double>(c.initial_areas.begin() + m.first, c.initial_areas.begin() + last));
+      io::restore(sim, c, m.first, int(m.initial.size()), c.dt);
       wall_before = c.wall_seconds;
       std::ifstream in(orbit_path(W));
       std::string line;

@@ -164,12 +164,8 @@ int run(const Args& args) {
       const std::string how = q == p ? "as they are" : (q < p ? "padded" : "truncated") + std::string(" to p = ") + std::to_string(p);
       std::fprintf(stderr, "starting from %s at t = %g: shapes of order %d %s, dt = %g\n", from.c_str(), c.time, q, how.c_str(), dt);
     }
-    const int last = rm.first + int(rm.initial.size());
-    std::vector<sh::ShVector> x;
     // on --resume a checkpoint of another order is refused by restore (run.h5's mesh is fixed)
-    for (int i = rm.first; i < last; ++i) x.push_back(resume ? c.shapes[i] : sh::resample(c.shapes[i], p));
-    sim.restore(c.time, c.step, dt, std::move(x), std::vector<double>(c.initial_volumes.begin() + rm.first, c.initial_volumes.begin() + last),
-                std::vector<double>(c.initial_areas.begin() + rm.first, c.initial_areas.begin() + last));
+    io::restore(sim, c, rm.first, int(rm.initial.size()), dt, resume ? -1 : p);
   }
   if (rank == 0) {
     fs::create_directories(dir);

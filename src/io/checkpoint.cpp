@@ -106,4 +106,17 @@ Checkpoint snapshot(const solver::Simulation& sim, int p, MPI_Comm comm, double 
           mpi::allgather(sim.initial_volumes(), comm), mpi::allgather(sim.initial_areas(), comm), wall_seconds};
 }
 
+void restore(solver::Simulation& sim, const Checkpoint& c, int first, int count, double dt, int p) {
+  const std::size_t n = c.shapes.size();
+  require(first >= 0 && count >= 0 && std::size_t(first + count) <= n && c.initial_volumes.size() == n &&
+              c.initial_areas.size() == n,
+          "checkpoint holds " + std::to_string(n) + " cells; this rank's cells " + std::to_string(first) + " .. " +
+              std::to_string(first + count - 1) + " are not all in it");
+  std::vector<sh::ShVector> x;
+  for (int i = first; i < first + count; ++i) x.push_back(p >= 0 ? sh::resample(c.shapes[i], p) : c.shapes[i]);
+  sim.restore(c.time, c.step, dt, std::move(x),
+              std::vector<double>(c.initial_volumes.begin() + first, c.initial_volumes.begin() + first + count),
+              std::vector<double>(c.initial_areas.begin() + first, c.initial_areas.begin() + first + count));
+}
+
 }  // namespace bics::io

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bics/diagnostics/shape.hpp"
+#include "bics/io/checkpoint.hpp"
 #include "bics/solver/simulation.hpp"
 #include "bics/surface/shapes.hpp"
 
@@ -28,14 +29,19 @@ struct DropSetup {
   }
   DropSetup(int p, double Ca) : vs(kernel, {1.0}, disc(p), PETSC_COMM_SELF), model(vs, drop(p, Ca)) {}
 };
+
+solver::SimulationOptions classic4(double dt) {
+  solver::SimulationOptions o;
+  o.stepper = solver::SimulationOptions::Stepper::Classic4;
+  o.dt = dt;
+  return o;
+}
 }  // namespace
 
 TEST_CASE("Simulation logs volume and area drift every step, corrects only when asked, and logs it", "[solver]") {
   const int p = 8;
   DropSetup setup(p, 0.05);
-  solver::SimulationOptions o;
-  o.stepper = solver::SimulationOptions::Stepper::Classic4;
-  o.dt = 0.005;
+  const solver::SimulationOptions o = classic4(0.005);
   solver::Simulation sim(setup.model, {surface::shapes::sphere(p)}, o);
   for (int s = 0; s < 10; ++s) sim.step();
   CHECK(sim.steps() == 10);
@@ -52,6 +58,36 @@ TEST_CASE("Simulation logs volume and area drift every step, corrects only when 
   REQUIRE_FALSE(simc.log().empty());
   CHECK_THAT(simc.log()[0], Catch::Contains("volume corrected"));
   CHECK(std::abs(simc.drift()[0].volume_error) < std::abs(sim.drift()[0].volume_error));
+}
+
+TEST_CASE("A snapshot restored into a fresh Simulation continues the same run exactly", "[solver][io]") {
+  const int p = 8;
+  DropSetup setup(p, 0.05);
+  const solver::SimulationOptions o = classic4(0.005);
+  solver::Simulation sim(setup.model, {surface::shapes::sphere(p)}, o);
+  for (int s = 0; s < 6; ++s) sim.step();
+  const io::Checkpoint c = io::snapshot(sim, p, MPI_COMM_SELF, 1.5);
+  CHECK(c.wall_seconds == 1.5);
+  REQUIRE(c.shapes.size() == 1);
+  solver::Simulation again(setup.model, {surface::shapes::sphere(p)}, o);
+  io::restore(again, c, 0, 1, o.dt);
+  CHECK(again.steps() == 6);
+  CHECK(again.time() == sim.time());
+  CHECK(again.initial_volumes() == sim.initial_volumes());
+  for (int s = 0; s < 4; ++s) {
+    sim.step();
+    again.step();
+  }
+  for (int k = 0; k < 3; ++k) CHECK((again.shapes()[0][k].c - sim.shapes()[0][k].c).cwiseAbs().maxCoeff() == 0.0);
+  // resampled from a checkpoint of another order: padded with zeros, the same surface
+  io::Checkpoint low = c;
+  low.shapes = {sh::resample(c.shapes[0], 6)};
+  solver::Simulation padded(setup.model, {surface::shapes::sphere(p)}, o);
+  io::restore(padded, low, 0, 1, o.dt, p);
+  REQUIRE(padded.shapes()[0][0].p == p);
+  CHECK((padded.shapes()[0][0].c - sh::resample(low.shapes[0], p)[0].c).cwiseAbs().maxCoeff() == 0.0);
+  // cells the checkpoint does not hold are refused with the count
+  CHECK_THROWS_WITH(io::restore(again, c, 1, 1, o.dt), Catch::Contains("checkpoint holds 1 cells"));
 }
 
 TEST_CASE("Simulation: a filter acts on every step, and the adaptive stepper agrees with fixed steps", "[solver]") {

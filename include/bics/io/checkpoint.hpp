@@ -34,4 +34,10 @@ std::vector<sh::ShVector> gather_shapes(const std::vector<sh::ShVector>& local, 
 /// rank: what write_checkpoint takes. Collective.
 Checkpoint snapshot(const solver::Simulation& sim, int p, MPI_Comm comm, double wall_seconds);
 
+/// The inverse of snapshot on one rank: restores this rank's cells [first, first + count) of c into
+/// sim, at the checkpoint's time and step count and with step dt. With p >= 0 the shapes are
+/// resampled to order p (a checkpoint of another resolution); with p < 0 they are taken as they are
+/// (Simulation::restore refuses another order then).
+void restore(solver::Simulation& sim, const Checkpoint& c, int first, int count, double dt, int p = -1);
+
 }  // namespace bics::io
