@@ -14,13 +14,14 @@ u_X with bics's exact two-wall Green's function (bics green --exact, Liron & Moc
 
 for a gap W = 1 (the result is a function of Z/W alone), scans Z/W, finds its sign changes and
 refines each zero by the secant method on the same differences. Prints the zeros next to the
-theory's and writes the scan to DIR/stresslet-zeros.csv.
+theory's and writes the scan to DIR/stresslet-zeros-h<h>.csv and its zeros to
+DIR/stresslet-zeros-h<h>.roots.csv (a later run with the same scan reuses both).
 
 --radius R1,R2,... adds an estimate of what the cells' finite size does to the zero, in the form it
 takes for rigid spheres: a sphere of radius R emits (1 + R^2/10 lap_source) of its stresslet's flow
 and moves with the surface mean (1 + R^2/6 lap_target) of the flow it is in (Faxen), so the zero of
 u_X + R^2/6 lap_target u_X + R^2/10 lap_source u_X (second differences, step --s) is found for
-each R/W over --fs-range (DIR/stresslet-finite-size.csv). An expansion in R |k| with |k| = 4.8/W the
+each R/W over --fs-range (DIR/stresslet-finite-size-h<h>-s<s>.csv, reused likewise). An expansion in R |k| with |k| = 4.8/W the
 evanescent mode's wavenumber: an estimate for W of 5 R and more, not below.
 
 --plot FIG draws the scan (u_X e^(bZ/W) with the theory's form fitted to it) and, with --radius,
@@ -79,9 +80,31 @@ def laplacians(bics, z, h, s):
 A, B, PHI = 2.25, 4.21, 2.49  # the theory's constants
 
 
+def reuse(path, zs, columns):
+    """The rows of a CSV written by an earlier run with the same scan points (and step h), or None."""
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if len(rows) != len(zs) or any(abs(float(r["Z_over_W"]) - z) > 1e-9 for r, z in zip(rows, zs)):
+        return None
+    if any(c not in rows[0] for c in columns):
+        return None
+    print(f"reusing {path}")
+    return [[float(r[c]) for c in columns] for r in rows]
+
+
 def scan(args):
     n = int(round((args.zmax - args.zmin) / args.dz)) + 1
     zs = [args.zmin + i * args.dz for i in range(n)]
+    roots = os.path.join(args.out, f"stresslet-zeros-h{args.h:g}.roots.csv")
+    data = os.path.join(args.out, f"stresslet-zeros-h{args.h:g}.csv")
+    old = reuse(data, zs, ["ux"])
+    if old is not None and os.path.exists(roots):
+        with open(roots) as f:
+            zeros = [(float(r["Z_over_W"]), r["sign_change"]) for r in csv.DictReader(f)]
+        report(zeros, args)
+        return zs, [r[0] for r in old], zeros
     vals = []
     for z in zs:
         vals.append(ux(args.bics, z, args.h))
@@ -104,10 +127,19 @@ def scan(args):
             if abs(b - a) < 1e-7 or fc == 0.0:
                 break
         zeros.append((c, "- to +" if vals[i] < 0 else "+ to -"))
-    with open(os.path.join(args.out, "stresslet-zeros.csv"), "w") as f:
+    with open(data, "w") as f:
         f.write("Z_over_W,ux\n")
         for z, v in zip(zs, vals):
             f.write(f"{z:.6f},{v:.10e}\n")
+    with open(roots, "w") as f:
+        f.write("Z_over_W,sign_change\n")
+        for z, sgn in zeros:
+            f.write(f"{z:.8f},{sgn}\n")
+    report(zeros, args)
+    return zs, vals, zeros
+
+
+def report(zeros, args):
     th = [(math.pi / 2 + PHI + k * math.pi) / A for k in range(-1, 3)]
     print("\nzeros of u_X on the mid-plane (Z/W), exact kernel:")
     for z, sgn in zeros:
@@ -117,7 +149,6 @@ def scan(args):
     missing = [t for t in th if args.zmin < t < args.zmax and all(abs(t - z) > 0.1 for z, _ in zeros)]
     for t in missing:
         print(f"  none near the theory's zero at {t:.4f}")
-    return zs, vals, zeros
 
 
 def cubic_root(zs, f, i):
@@ -151,15 +182,18 @@ def finite_size(args, radii):
     lo, hi = (float(v) for v in args.fs_range.split(","))
     n = int(round((hi - lo) / args.dz)) + 1
     zs = [lo + i * args.dz for i in range(n)]
-    rows = []
-    for z in zs:
+    data = os.path.join(args.out, f"stresslet-finite-size-h{args.h:g}-s{args.s:g}.csv")
+    old = reuse(data, zs, ["Z_over_W", "ux", "lap_target", "lap_source"])
+    rows = old or []
+    for z in zs if old is None else []:
         u0, lt, ls = laplacians(args.bics, z, args.h, args.s)
         rows.append((z, u0, lt, ls))
         print(f"Z/W = {z:.3f}  u_X = {u0: .6e}  lap_target = {lt: .6e}  lap_source = {ls: .6e}", flush=True)
-    with open(os.path.join(args.out, "stresslet-finite-size.csv"), "w") as f:
-        f.write("Z_over_W,ux,lap_target,lap_source\n")
-        for r in rows:
-            f.write(",".join(f"{v:.10e}" for v in r) + "\n")
+    if old is None:
+        with open(data, "w") as f:
+            f.write("Z_over_W,ux,lap_target,lap_source\n")
+            for r in rows:
+                f.write(",".join(f"{v:.10e}" for v in r) + "\n")
     print("\nzeros (Z/W) of u_X + R^2/6 lap_target + R^2/10 lap_source (cubic through the nearest scan points):")
     found = {}
     for rad in [0.0] + radii:
@@ -229,7 +263,7 @@ def main():
     ap.add_argument("--dz", type=float, default=0.05)
     ap.add_argument("--h", type=float, default=1e-3, help="difference step of the stresslet (in W)")
     ap.add_argument("--radius", default="", help="comma-separated R/W for the finite-size estimate")
-    ap.add_argument("--fs-range", default="1.7,2.0", help="Z/W range scanned for the finite-size zeros")
+    ap.add_argument("--fs-range", default="1.7,1.95", help="Z/W range scanned for the finite-size zeros")
     ap.add_argument("--s", type=float, default=0.05, help="step of the Laplacians' differences (in W)")
     ap.add_argument("--plot", default="", help="figure to write (needs matplotlib)")
     ap.add_argument("--compare", default="", help="comma-separated [label=]pair.csv to plot beside the estimate")
