@@ -21,8 +21,9 @@ DIR/stresslet-zeros-h<h>.roots.csv (a later run with the same scan reuses both).
 takes for rigid spheres: a sphere of radius R emits (1 + R^2/10 lap_source) of its stresslet's flow
 and moves with the surface mean (1 + R^2/6 lap_target) of the flow it is in (Faxen), so the zero of
 u_X + R^2/6 lap_target u_X + R^2/10 lap_source u_X (second differences, step --s) is found for
-each R/W over --fs-range (DIR/stresslet-finite-size-h<h>-s<s>.csv, reused likewise). An expansion in R |k| with |k| = 4.8/W the
-evanescent mode's wavenumber: an estimate for W of 5 R and more, not below.
+each R/W over --fs-range (DIR/stresslet-finite-size-h<h>-s<s>.csv, reused likewise). It is an
+expansion in R |k|, |k| = 4.8/W the evanescent mode's wavenumber: an estimate for W of 5 R and
+more, not below.
 
 --plot FIG draws the scan (u_X e^(bZ/W) with the theory's form fitted to it) and, with --radius,
 the estimated zeros against W/R next to the pair distances of the bics pair tables given with
@@ -237,12 +238,17 @@ def plot(args, zs, vals, zeros, found):
         pts = [(1 / r, z[0]) for r, z in found.items() if r > 0 and z]
         if pts:
             ax.plot(*zip(*sorted(pts)), "o-", color="C2", label="with rigid-sphere finite-size terms (estimate)")
+        colors = {}  # one colour per label
         for spec in filter(None, args.compare.split(",")):
-            label, _, path = spec.rpartition("=")
+            label, _, path = (v.strip() for v in spec.rpartition("="))
             with open(path) as f:
                 rows = list(csv.DictReader(f))
-            ax.plot([float(r["W_over_R"]) for r in rows], [float(r["dZ0_over_W"]) for r in rows], "s",
-                    color="C3", label=label or None)
+            color = colors.setdefault(label, f"C{3 + len(colors)}")
+            for still, face, note in (("yes", color, ""), ("no", "none", " (not stationary: where it stopped)")):
+                sel = [r for r in rows if r["stationary"] == still]
+                if sel:
+                    ax.plot([float(r["W_over_R"]) for r in sel], [float(r["dZ0_over_W"]) for r in sel], "s",
+                            color=color, mfc=face, label=(label + note) if label else None)
         ax.set_xlabel("W / R")
         ax.set_ylabel("dZ0 / W")
         ax.set_title("stable pair distance")
