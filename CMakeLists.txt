@@ -78,6 +78,7 @@ add_library(bics_core
   src/solver/model.cpp
   src/solver/simulation.cpp
   src/solver/semi_implicit.cpp
+  src/solver/probe.cpp
   src/diagnostics/shape.cpp
   src/scene/scene.cpp
   src/scene/build.cpp
@@ -91,7 +92,7 @@ target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig:
 
 # ---- the command line -----------------------------------------------------------------
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
-               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/accuracy_green.cpp apps/accuracy_drag.cpp apps/accuracy_wall_grid.cpp apps/green.cpp apps/pair.cpp
+               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/accuracy_green.cpp apps/accuracy_drag.cpp apps/accuracy_wall_grid.cpp apps/green.cpp apps/pair.cpp apps/probe.cpp
                apps/check.cpp apps/run.cpp apps/help.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings)
 

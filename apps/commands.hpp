@@ -20,6 +20,7 @@ int green(const Args& args);
 int check(const Args& args);
 int run(const Args& args);
 int pair(const Args& args);
+int probe(const Args& args);
 
 // The --help text of a subcommand, or nullptr for an unknown one.
 const char* command_help(const std::string& command);

@@ -14,6 +14,7 @@
 #include "bics/kernels/two_wall.hpp"
 #include "bics/util/error.hpp"
 #include "commands.hpp"
+#include "parse.hpp"
 
 namespace bics::app {
 
@@ -21,25 +22,6 @@ namespace {
 const char* green_usage =
     "usage: bics green --walls none|one|two [--wall X] [--side 1|-1] [--gap W] --source x,y,z --target x,y,z "
     "[--regular] [--stress] [--exact|--fast [--tol T]] [--periodic Ly,Lz]";
-
-Eigen::Vector3d parse_point(const std::string& key, const std::string& v) {
-  std::stringstream ss(v);
-  Eigen::Vector3d p;
-  char c1 = 0, c2 = 0;
-  if (!(ss >> p[0] >> c1 >> p[1] >> c2 >> p[2]) || c1 != ',' || c2 != ',' || !ss.eof())
-    throw Error(key + " takes three comma-separated numbers such as 0.5,0,1.2 (got '" + v + "')");
-  return p;
-}
-
-double parse_number(const std::string& key, const std::string& v) {
-  try {
-    std::size_t n = 0;
-    const double d = std::stod(v, &n);
-    if (n == v.size()) return d;
-  } catch (const std::exception&) {
-  }
-  throw Error(key + " takes a number (got '" + v + "')");
-}
 }  // namespace
 
 int green(const Args& args) {

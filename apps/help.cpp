@@ -116,6 +116,29 @@ const CommandHelp helps[] = {
      "  --exact          two walls by adaptive Hankel quadrature (the reference)\n"
      "  --fast [--tol T] two walls from the tabulated evaluator (default, T = 1e-6)\n"
      "  --periodic Ly,Lz two walls, laterally periodic box\n"},
+    {"probe",
+     "usage: bics probe SCENE [--state FILE] --at x,y,z [--at x,y,z ...] [--line x,y,z:x,y,z:N]\n"
+     "                  [--radius R] [--cells I,J,...] [-o FILE]\n"
+     "\n"
+     "The flow of the scene's cells at points in the fluid, as the cells start or in a saved state.\n"
+     "At each point a probe sphere that carries no load and has the fluid's viscosity (so it does\n"
+     "not disturb the flow) takes the flow on its grid, near-singularly close to a cell. A Stokes\n"
+     "velocity's mean over a sphere is u + r^2/6 lap u, so the means over radii R and R/2 give the\n"
+     "velocity at the point and its Laplacian; the mean over radius R is Faxen's velocity of a free\n"
+     "rigid sphere of radius R there (without the disturbance it would make itself). One rank.\n"
+     "\n"
+     "  --state FILE      a checkpoint of the scene's cells (bics run's checkpoint-*.h5, bics pair's\n"
+     "                    state-W<W>.h5), resampled to the scene's p (default: the scene's start)\n"
+     "  --at x,y,z        a point (repeatable)\n"
+     "  --line A:B:N      N points from A to B, e.g. 0,0,4:0,0,6:21\n"
+     "  --radius R        the probe spheres' radius (default 1, a cell's); each sphere must lie\n"
+     "                    between the walls and clear of every cell\n"
+     "  --cells I,J,...   the flow of these cells only (numbered from 1), the others left out:\n"
+     "                    e.g. --cells 1 for the flow one cell of a pair makes where the other is\n"
+     "  -o FILE           write the CSV there instead of stdout\n"
+     "\n"
+     "Columns: x,y,z, the velocity ux,uy,uz, its sphere mean mean_ux,mean_uy,mean_uz and its\n"
+     "Laplacian lap_ux,lap_uy,lap_uz (units: R, 1/shear rate).\n"},
     {"version", "usage: bics version\n\nPrints the version.\n"},
 };
 }  // namespace

@@ -32,6 +32,8 @@ const char* usage =
     "  check SCENE              validate a scene, print its parameters and active effects\n"
     "  pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,...] [--box Ly,Lz] [--t-max T]\n"
     "                           pair interaction between two walls until dZ is stationary\n"
+    "  probe SCENE [--state FILE] --at x,y,z | --line x,y,z:x,y,z:N [--radius R] [-o FILE]\n"
+    "                           the flow of the scene's cells at points (CSV)\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule, green, drag, wall-grid\n"
     "  green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--gap W] [--regular] [--stress]\n"
@@ -73,6 +75,7 @@ int main(int argc, char** argv) {
     if (cmd == "check") return bics::app::check(args);
     if (cmd == "run") return bics::app::run(args);
     if (cmd == "pair") return bics::app::pair(args);
+    if (cmd == "probe") return bics::app::probe(args);
     if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), usage);
     return 2;
   } catch (const bics::Error& e) {

@@ -20,6 +20,7 @@ add_executable(bics_tests
   solver/test_capsule.cpp
   solver/test_integrators.cpp
   solver/test_rigid.cpp
+  solver/test_probe.cpp
   solver/test_simulation.cpp
   solver/test_wall.cpp
   solver/test_two_walls.cpp
@@ -170,3 +171,6 @@ set_tests_properties("cli:pair-bad-rule" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV
 add_test(NAME "cli:pair-bad-dx-rel" COMMAND bics pair --dx-rel 1.5)
 set_tests_properties("cli:pair-bad-dx-rel" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "--dx-rel must lie in")
+# bics probe: the flow at points of a saved pair state (symmetry), and bad points refused
+add_test(NAME "cases:probe" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/probe.sh $<TARGET_FILE:bics> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cases:probe" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" PASS_REGULAR_EXPRESSION "probe: all checks passed")

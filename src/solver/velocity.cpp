@@ -92,7 +92,7 @@ struct VelocitySolver::Cells {
   // spacings of the upsampled grid), and the near fields, made when first needed
   std::vector<sh::ShVector> x_all, f_all;
   std::vector<double> near_zone_all;
-  std::vector<bool> f_zero_all;  // bodies without a single layer (rigid)
+  std::vector<bool> f_zero_all;  // bodies without a single layer (rigid, or zero load)
   mutable std::map<int, std::unique_ptr<quadrature::NearField>> near;
   // kernels that split their regular part (Kernel::splits_regular_part): the wall images on an
   // image grid per cell (the near-field order for a cell within its near zone of a wall, else the
@@ -432,7 +432,17 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     cells.near_zone_all.resize(ncells);
     for (int j = 0; j < ncells; ++j) cells.near_zone_all[j] = 4.0 * std::sqrt(area_all[j] / tq_.grid().size());
     std::vector<double> zero_local(nc);
-    for (std::size_t i = 0; i < nc; ++i) zero_local[i] = (bodies[i].rigid ? 1.0 : 0.0);
+    // no single layer: a rigid body, or a load that is exactly zero (a probe, solver/probe.hpp),
+    // whose targets may then lie anywhere, in another such body too
+    for (std::size_t i = 0; i < nc; ++i) {
+      bool zero = bodies[i].rigid;
+      if (!zero) {
+        zero = true;
+        for (int c = 0; c < 3; ++c)
+          for (const auto& z : f[i][c].c) zero = zero && z == 0.0;
+      }
+      zero_local[i] = zero ? 1.0 : 0.0;
+    }
     const std::vector<double> zero_all = allgather(zero_local.data(), int(nc), comm_);
     cells.f_zero_all.assign(ncells, false);
     for (int j = 0; j < ncells; ++j) cells.f_zero_all[j] = zero_all[j] != 0.0;
@@ -461,7 +471,7 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
         if (kernel_.has_regular_part() && !cells.split) kernel_.regular_stokeslet(xt, ys, qs, acc);
         return;
       }
-      if (cells.f_zero_all[gj]) return;  // a body without load (rigid) has no single layer
+      if (cells.f_zero_all[gj]) return;  // a body without load has no single layer
       split_near(
           xt, ys, cells.near_zone_all[gj], d_.near_singular,
           [&](const Points& sub) {

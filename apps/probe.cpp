@@ -1,0 +1,169 @@
+// bics probe SCENE [--state FILE] --at x,y,z [--at ...] [--line x,y,z:x,y,z:N] [--radius R]
+//             [--cells I,J,...] [-o FILE]
+//
+// The flow of a scene's cells (as they start, or in a saved state) at points in the fluid, from
+// probe spheres that carry no load (solver/probe.hpp): the velocity at each point, its mean over
+// the probe sphere (Faxen's velocity of a free rigid sphere of that radius there) and its Laplacian.
+// --cells keeps the flow of some cells only, the others left out of the fluid (the flow one cell
+// of a pair makes where the other one is). CSV on stdout or in FILE (written only when every point
+// was evaluated). One rank.
+#include <petscsys.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bics/io/checkpoint.hpp"
+#include "bics/scene/build.hpp"
+#include "bics/solver/probe.hpp"
+#include "bics/surface/surface.hpp"
+#include "commands.hpp"
+#include "parse.hpp"
+
+namespace bics::app {
+
+namespace {
+const char* probe_usage =
+    "usage: bics probe SCENE [--state FILE] --at x,y,z [--at x,y,z ...] [--line x,y,z:x,y,z:N] [--radius R] [--cells I,J,...] [-o FILE]";
+
+std::string point_str(const Eigen::Vector3d& p) {
+  char b[96];
+  std::snprintf(b, sizeof b, "(%g, %g, %g)", p[0], p[1], p[2]);
+  return b;
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// --line A:B:N, N points from A to B inclusive
+std::vector<Eigen::Vector3d> parse_line(const std::string& v) {
+  const std::size_t a = v.find(':'), b = a == std::string::npos ? a : v.find(':', a + 1);
+  require(b != std::string::npos, "--line takes x,y,z:x,y,z:N such as 0,0,4:0,0,6:21 (got '" + v + "')");
+  const Eigen::Vector3d p0 = parse_point("--line", v.substr(0, a)), p1 = parse_point("--line", v.substr(a + 1, b - a - 1));
+  const double n = parse_number("--line", v.substr(b + 1));
+  require(n >= 2 && n == std::floor(n) && n <= 100000, "--line: the number of points must be a whole number from 2 on (got '" + v.substr(b + 1) + "')");
+  std::vector<Eigen::Vector3d> out;
+  for (int k = 0; k < int(n); ++k) out.push_back(p0 + (p1 - p0) * (k / (n - 1)));
+  return out;
+}
+}  // namespace
+
+int probe(const Args& args) {
+  std::string scene_path, state, out_file;
+  std::vector<Eigen::Vector3d> centers;
+  std::vector<int> keep;  // 1-based cells whose flow is taken (empty: all)
+  double radius = 1.0;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      require(i + 1 < args.size(), a + " needs a value; " + probe_usage);
+      return args[++i];
+    };
+    if (a == "--state") state = value();
+    else if (a == "--at") centers.push_back(parse_point(a, value()));
+    else if (a == "--line") {
+      const auto l = parse_line(value());
+      centers.insert(centers.end(), l.begin(), l.end());
+    } else if (a == "--radius") radius = parse_number(a, value());
+    else if (a == "--cells") {
+      std::stringstream ss(value());
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        const double k = parse_number("--cells", item);
+        require(k >= 1 && k == std::floor(k), "--cells takes cell numbers from 1 on such as 1,3 (got '" + item + "')");
+        keep.push_back(int(k));
+      }
+      require(!keep.empty(), "--cells needs at least one cell number");
+    }
+    else if (a == "-o") out_file = value();
+    else if (a.rfind("--", 0) == 0) throw Error("bics probe: unknown option '" + a + "'; " + probe_usage);
+    else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
+    else if (scene_path.empty()) scene_path = a;
+    else throw Error("bics probe takes one scene (got '" + scene_path + "' and '" + a + "'); " + probe_usage);
+  }
+  require(!scene_path.empty(), probe_usage);
+  require(!centers.empty(), "bics probe: no points; give --at x,y,z or --line x,y,z:x,y,z:N");
+  require(radius > 0 && std::isfinite(radius), "--radius must be a positive number (the probe spheres' radius, in R)");
+  int size = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  require(size == 1, "bics probe runs on one rank (start it without mpirun)");
+
+  const scene::Scene s = scene::load_scene(scene_path);
+  const int p = s.numerics.p;
+  scene::RunModel rm = scene::build(s, PETSC_COMM_WORLD);
+  std::vector<sh::ShVector> x = rm.initial;
+  double t = 0.0;
+  if (!state.empty()) {
+    require(std::filesystem::is_regular_file(state), "--state: no checkpoint file '" + state + "'");
+    const io::Checkpoint c = io::read_checkpoint(state);
+    require(c.shapes.size() == x.size(), "--state: " + state + " holds " + std::to_string(c.shapes.size()) + " cells, the scene " +
+                                             std::to_string(x.size()) + "; give the scene that wrote it");
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = sh::resample(c.shapes[i], p);
+    t = c.time;
+  }
+  for (int k : keep)
+    require(k <= int(x.size()), "--cells: the scene has " + std::to_string(x.size()) + " cells (got cell " + std::to_string(k) + ")");
+  std::vector<bool> kept(x.size(), keep.empty());
+  for (int k : keep) kept[k - 1] = true;
+  // every probe sphere in the fluid: between the walls, and clear of every cell kept
+  const double Ly = s.lateral == "periodic" ? s.box_y : 0.0, Lz = s.lateral == "periodic" ? s.box_z : 0.0;
+  const sh::ShTransform tr(p);
+  std::vector<kernels::Points> surf;
+  for (const auto& xi : x) surf.push_back(quadrature::to_points(surface::Surface(tr, xi).position()));
+  for (const Eigen::Vector3d& c : centers) {
+    require(std::isfinite(c.norm()), "bics probe: a point is not finite");
+    if (s.walls == "two")
+      require(std::abs(c[0]) + radius < 0.5 * s.gap, "probe at " + point_str(c) + ": its sphere of radius " + num(radius) +
+                                                         " crosses a wall (walls at x = +-" + num(0.5 * s.gap) +
+                                                         "); move the point towards x = 0 or lower --radius");
+    if (s.walls == "one")
+      require(c[0] - radius > s.wall, "probe at " + point_str(c) + ": its sphere of radius " + num(radius) +
+                                          " crosses the wall at x = " + num(s.wall) + "; move the point or lower --radius");
+    for (std::size_t i = 0; i < surf.size(); ++i) {
+      if (!kept[i]) continue;
+      double dmin = INFINITY;
+      for (Eigen::Index j = 0; j < surf[i].rows(); ++j) {
+        Eigen::Vector3d d = surf[i].row(j).transpose() - c;
+        if (Ly > 0) d[1] -= Ly * std::round(d[1] / Ly), d[2] -= Lz * std::round(d[2] / Lz);
+        dmin = std::min(dmin, d.norm());
+      }
+      require(dmin > radius, "probe at " + point_str(c) + ": its sphere of radius " + num(radius) + " reaches cell " +
+                                 std::to_string(i + 1) + " (whose surface comes within " + num(dmin) +
+                                 " of the point); move the point or lower --radius");
+    }
+  }
+  std::vector<solver::Body> bodies;
+  std::vector<sh::ShVector> xk, fk;
+  const std::vector<sh::ShVector> f = rm.model->loads(x);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (kept[i]) xk.push_back(x[i]), fk.push_back(f[i]), bodies.push_back(rm.model->cell(i).body);
+  const auto v = solver::probe(*rm.solver, xk, fk, bodies, centers, radius);
+  std::ostringstream csv;
+  csv.precision(12);
+  csv << "x,y,z,ux,uy,uz,mean_ux,mean_uy,mean_uz,lap_ux,lap_uy,lap_uz\n";
+  for (const auto& pv : v) {
+    require(std::isfinite(pv.u.norm() + pv.mean.norm() + pv.laplacian.norm()), "bics probe: the flow at " + point_str(pv.center) + " is not finite");
+    csv << pv.center[0] << ',' << pv.center[1] << ',' << pv.center[2];
+    for (const Eigen::Vector3d* q : {&pv.u, &pv.mean, &pv.laplacian}) csv << ',' << (*q)[0] << ',' << (*q)[1] << ',' << (*q)[2];
+    csv << '\n';
+  }
+  if (out_file.empty()) std::fputs(csv.str().c_str(), stdout);
+  else {
+    const std::string tmp = out_file + ".tmp";
+    {
+      std::ofstream o(tmp);
+      require(bool(o), "-o: cannot write '" + out_file + "'");
+      o << csv.str();
+    }
+    std::filesystem::rename(tmp, out_file);
+  }
+  std::fprintf(stderr, "%zu points at t = %g (%s), probe radius %g\n", v.size(), t, state.empty() ? "the scene's start" : state.c_str(), radius);
+  return 0;
+}
+
+}  // namespace bics::app
