@@ -11,7 +11,10 @@ nearest images).
 
 A run still going (or stopped) has no summary.json yet: give its box with --box Ly,Lz.
 
-usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T] [--box Ly,Lz]"""
+A run started from the positions of another at its time T (a new run from a pattern, --t0 T) is
+shown on that run's time axis.
+
+usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T] [--box Ly,Lz] [--t0 T]"""
 import argparse
 import csv
 import itertools
@@ -30,6 +33,7 @@ def main():
     ap.add_argument("dir")
     ap.add_argument("--window", type=float, default=10.0, help="strain units over which the pattern's motion is measured")
     ap.add_argument("--box", help="Ly,Lz of the periodic box, for a run without summary.json (unfinished)")
+    ap.add_argument("--t0", type=float, default=0.0, help="time of the run's start on the time axis shown (default 0)")
     a = ap.parse_args()
     if a.box:
         try:
@@ -53,7 +57,7 @@ def main():
     n = 0
     while f"cell{n + 1}_y" in rows[0]:
         n += 1
-    t = [float(r["t"]) for r in rows]
+    t = [a.t0 + float(r["t"]) for r in rows]
     pos = [[(float(r[f"cell{i + 1}_x"]), float(r[f"cell{i + 1}_y"]), float(r[f"cell{i + 1}_z"])) for i in range(n)] for r in rows]
 
     def nn(p):  # nearest-neighbour distance of each cell (minimum image in y, z)
