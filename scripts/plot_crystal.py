@@ -14,7 +14,7 @@ A run still going (or stopped) has no summary.json yet: give its box with --box 
 A run started from the positions of another at its time T (a new run from a pattern, --t0 T) is
 shown on that run's time axis.
 
-usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T] [--box Ly,Lz] [--t0 T]"""
+usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T] [--box Ly,Lz] [--t0 T] [--every T]"""
 import argparse
 import csv
 import itertools
@@ -34,6 +34,9 @@ def main():
     ap.add_argument("--window", type=float, default=10.0, help="strain units over which the pattern's motion is measured")
     ap.add_argument("--box", help="Ly,Lz of the periodic box, for a run without summary.json (unfinished)")
     ap.add_argument("--t0", type=float, default=0.0, help="time of the run's start on the time axis shown (default 0)")
+    ap.add_argument("--every", type=float, default=0.0,
+                    help="also print, every T strain units, the y spread (largest minus smallest y, minimum image from cell 1), "
+                         "the nearest-neighbour distances and the mirror mismatch")
     a = ap.parse_args()
     if a.box:
         try:
@@ -98,6 +101,15 @@ def main():
     print(f"  largest change of the relative positions over the last {span:g} strain units: {drift:.4f} R")
     if n <= 6:
         print(f"  mirror symmetry about the flow direction: mismatch {mirror_mismatch(final):.3f} R")
+    if a.every > 0:
+        print("  t, y spread, nearest-neighbour distances, mirror mismatch:")
+        next_t = t[0]
+        for k in range(len(t)):
+            if t[k] >= next_t - 1e-9 or k == len(t) - 1:
+                ys = [wrap(q[1] - pos[k][0][1], Ly) for q in pos[k]]
+                mm = f"{mirror_mismatch(pos[k]):.3f}" if n <= 6 else "-"
+                print(f"  {t[k]:8.1f}  {max(ys) - min(ys):.3f}  " + " ".join(f"{d:.3f}" for d in nn(pos[k])) + f"  {mm}")
+                next_t = t[k] + a.every
     try:
         import matplotlib
         matplotlib.use("Agg")
