@@ -93,21 +93,24 @@ int probe(const Args& args) {
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
   require(size == 1, "bics probe runs on one rank (start it without mpirun)");
 
+  // everything the command line names is checked before the kernel (a table for two walls) is built
   const scene::Scene s = scene::load_scene(scene_path);
   const int p = s.numerics.p;
-  scene::RunModel rm = scene::build(s, PETSC_COMM_WORLD);
-  std::vector<sh::ShVector> x = rm.initial;
-  double t = 0.0;
+  const std::size_t ncells = s.cells.size();
+  io::Checkpoint ck;
   if (!state.empty()) {
     require(std::filesystem::is_regular_file(state), "--state: no checkpoint file '" + state + "'");
-    const io::Checkpoint c = io::read_checkpoint(state);
-    require(c.shapes.size() == x.size(), "--state: " + state + " holds " + std::to_string(c.shapes.size()) + " cells, the scene " +
-                                             std::to_string(x.size()) + "; give the scene that wrote it");
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = sh::resample(c.shapes[i], p);
-    t = c.time;
+    ck = io::read_checkpoint(state);
+    require(ck.shapes.size() == ncells, "--state: " + state + " holds " + std::to_string(ck.shapes.size()) + " cells, the scene " +
+                                           std::to_string(ncells) + "; give the scene that wrote it");
   }
   for (int k : keep)
-    require(k <= int(x.size()), "--cells: the scene has " + std::to_string(x.size()) + " cells (got cell " + std::to_string(k) + ")");
+    require(k <= int(ncells), "--cells: the scene has " + std::to_string(ncells) + " cells (got cell " + std::to_string(k) + ")");
+  scene::RunModel rm = scene::build(s, PETSC_COMM_WORLD);
+  std::vector<sh::ShVector> x = rm.initial;
+  const double t = state.empty() ? 0.0 : ck.time;
+  if (!state.empty())
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = sh::resample(ck.shapes[i], p);
   std::vector<bool> kept(x.size(), keep.empty());
   for (int k : keep) kept[k - 1] = true;
   // every probe sphere in the fluid: between the walls, and clear of every cell kept
