@@ -119,6 +119,7 @@ const CommandHelp helps[] = {
     {"probe",
      "usage: bics probe SCENE [--state FILE] --at x,y,z [--at x,y,z ...] [--line x,y,z:x,y,z:N]\n"
      "                  [--radius R] [--cells I,J,...] [-o FILE]\n"
+     "       bics probe SCENE [--state FILE] --cell-velocities [--cells I,J,...|none] [-o FILE]\n"
      "\n"
      "The flow of the scene's cells at points in the fluid, as the cells start or in a saved state.\n"
      "At each point a probe sphere that carries no load and has the fluid's viscosity (so it does\n"
@@ -136,9 +137,15 @@ const CommandHelp helps[] = {
      "  --cells I,J,...   the flow of these cells only (numbered from 1), the others left out:\n"
      "                    e.g. --cells 1 for the flow one cell of a pair makes where the other is\n"
      "  -o FILE           write the CSV there instead of stdout\n"
+     "  --cell-velocities every cell's centroid velocity instead (no points): with --cells, only\n"
+     "                    those cells carry their loads and the others stay in the fluid unloaded\n"
+     "                    (--cells none: no loads at all). For fixed shapes a cell's velocity is\n"
+     "                    linear in the loads, V[all] = V[cells 1] + V[cells 2] - V[none], so this\n"
+     "                    splits a cell's motion into its own membrane's part and its neighbours'\n"
      "\n"
      "Columns: x,y,z, the velocity ux,uy,uz, its sphere mean mean_ux,mean_uy,mean_uz and its\n"
-     "Laplacian lap_ux,lap_uy,lap_uz (units: R, 1/shear rate).\n"},
+     "Laplacian lap_ux,lap_uy,lap_uz (units: R, 1/shear rate); with --cell-velocities: cell,\n"
+     "its centroid x,y,z and velocity vx,vy,vz.\n"},
     {"version", "usage: bics version\n\nPrints the version.\n"},
 };
 }  // namespace

@@ -34,6 +34,8 @@ const char* usage =
     "                           pair interaction between two walls until dZ is stationary\n"
     "  probe SCENE [--state FILE] --at x,y,z | --line x,y,z:x,y,z:N [--radius R] [-o FILE]\n"
     "                           the flow of the scene's cells at points (CSV)\n"
+    "  probe SCENE [--state FILE] --cell-velocities [--cells I,J,...|none]\n"
+    "                           each cell's velocity, from some cells' loads only (CSV)\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule, green, drag, wall-grid\n"
     "  green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--gap W] [--regular] [--stress]\n"

@@ -1,12 +1,15 @@
 // bics probe SCENE [--state FILE] --at x,y,z [--at ...] [--line x,y,z:x,y,z:N] [--radius R]
 //             [--cells I,J,...] [-o FILE]
+// bics probe SCENE [--state FILE] --cell-velocities [--cells I,J,...|none] [-o FILE]
 //
 // The flow of a scene's cells (as they start, or in a saved state) at points in the fluid, from
 // probe spheres that carry no load (solver/probe.hpp): the velocity at each point, its mean over
 // the probe sphere (Faxen's velocity of a free rigid sphere of that radius there) and its Laplacian.
 // --cells keeps the flow of some cells only, the others left out of the fluid (the flow one cell
-// of a pair makes where the other one is). CSV on stdout or in FILE (written only when every point
-// was evaluated). One rank.
+// of a pair makes where the other one is). --cell-velocities gives instead every cell's centroid
+// velocity, with only the loads of the cells --cells names (all of them by default, none with
+// "none"); the others stay in the fluid, unloaded. CSV on stdout or in FILE (written only when
+// everything was evaluated). One rank.
 #include <petscsys.h>
 
 #include <cmath>
@@ -26,7 +29,8 @@ namespace bics::app {
 
 namespace {
 const char* probe_usage =
-    "usage: bics probe SCENE [--state FILE] --at x,y,z [--at x,y,z ...] [--line x,y,z:x,y,z:N] [--radius R] [--cells I,J,...] [-o FILE]";
+    "usage: bics probe SCENE [--state FILE] --at x,y,z [--at x,y,z ...] [--line x,y,z:x,y,z:N] [--radius R] [--cells I,J,...] [-o FILE]\n"
+    "       bics probe SCENE [--state FILE] --cell-velocities [--cells I,J,...|none] [-o FILE]";
 
 std::string point_str(const Eigen::Vector3d& p) {
   char b[96];
@@ -38,6 +42,21 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%g", v);
   return b;
+}
+
+// the CSV on stdout, or in file (whole or not at all)
+void write_csv(const std::string& csv, const std::string& file) {
+  if (file.empty()) {
+    std::fputs(csv.c_str(), stdout);
+    return;
+  }
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream o(tmp);
+    require(bool(o), "-o: cannot write '" + file + "'");
+    o << csv;
+  }
+  std::filesystem::rename(tmp, file);
 }
 
 // --line A:B:N, N points from A to B inclusive
@@ -58,6 +77,7 @@ int probe(const Args& args) {
   std::vector<Eigen::Vector3d> centers;
   std::vector<int> keep;  // 1-based cells whose flow is taken (empty: all)
   double radius = 1.0;
+  bool cell_velocities = false, no_loads = false, radius_given = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -69,7 +89,9 @@ int probe(const Args& args) {
     else if (a == "--line") {
       const auto l = parse_line(value());
       centers.insert(centers.end(), l.begin(), l.end());
-    } else if (a == "--radius") radius = parse_number(a, value());
+    } else if (a == "--radius") radius = parse_number(a, value()), radius_given = true;
+    else if (a == "--cell-velocities") cell_velocities = true;
+    else if (a == "--cells" && i + 1 < args.size() && args[i + 1] == "none") no_loads = true, ++i;
     else if (a == "--cells") {
       std::stringstream ss(value());
       std::string item;
@@ -87,7 +109,13 @@ int probe(const Args& args) {
     else throw Error("bics probe takes one scene (got '" + scene_path + "' and '" + a + "'); " + probe_usage);
   }
   require(!scene_path.empty(), probe_usage);
-  require(!centers.empty(), "bics probe: no points; give --at x,y,z or --line x,y,z:x,y,z:N");
+  if (cell_velocities)
+    require(centers.empty() && !radius_given, "bics probe: --cell-velocities gives the cells' velocities, not the flow at points; leave out --at, --line and --radius");
+  else {
+    require(!centers.empty(), "bics probe: no points; give --at x,y,z or --line x,y,z:x,y,z:N (or --cell-velocities)");
+    require(!no_loads, "--cells none: with no cell kept there is no flow at the points but the imposed one; it is meant for --cell-velocities");
+  }
+  require(!(no_loads && !keep.empty()), "--cells: give cell numbers or none, not both");
   require(radius > 0 && std::isfinite(radius), "--radius must be a positive number (the probe spheres' radius, in R)");
   int size = 1;
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
@@ -111,8 +139,30 @@ int probe(const Args& args) {
   const double t = state.empty() ? 0.0 : ck.time;
   if (!state.empty())
     for (std::size_t i = 0; i < x.size(); ++i) x[i] = sh::resample(ck.shapes[i], p);
-  std::vector<bool> kept(x.size(), keep.empty());
+  std::vector<bool> kept(x.size(), keep.empty() && !no_loads);
   for (int k : keep) kept[k - 1] = true;
+  std::ostringstream csv;
+  csv.precision(12);
+  if (cell_velocities) {
+    // every cell stays in the fluid; the cells not kept carry no load
+    std::vector<sh::ShVector> f = rm.model->loads(x);
+    std::vector<solver::Body> bodies;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      bodies.push_back(rm.model->cell(i).body);
+      if (!kept[i]) f[i] = {sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
+    }
+    const auto v = solver::cell_velocities(*rm.solver, x, f, bodies);
+    csv << "cell,x,y,z,vx,vy,vz\n";
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const Eigen::Vector3d &c = v[i].centroid, &u = v[i].velocity;
+      require(std::isfinite(u.norm()), "bics probe: the velocity of cell " + std::to_string(i + 1) + " is not finite");
+      csv << i + 1 << ',' << c[0] << ',' << c[1] << ',' << c[2] << ',' << u[0] << ',' << u[1] << ',' << u[2] << '\n';
+    }
+    write_csv(csv.str(), out_file);
+    std::fprintf(stderr, "%zu cells at t = %g (%s), loads of %s\n", x.size(), t, state.empty() ? "the scene's start" : state.c_str(),
+                 no_loads ? "no cell" : keep.empty() ? "every cell" : "the cells given by --cells");
+    return 0;
+  }
   // every probe sphere in the fluid: between the walls, and clear of every cell kept
   const double Ly = s.lateral == "periodic" ? s.box_y : 0.0, Lz = s.lateral == "periodic" ? s.box_z : 0.0;
   const sh::ShTransform tr(p);
@@ -146,8 +196,6 @@ int probe(const Args& args) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (kept[i]) xk.push_back(x[i]), fk.push_back(f[i]), bodies.push_back(rm.model->cell(i).body);
   const auto v = solver::probe(*rm.solver, xk, fk, bodies, centers, radius);
-  std::ostringstream csv;
-  csv.precision(12);
   csv << "x,y,z,ux,uy,uz,mean_ux,mean_uy,mean_uz,lap_ux,lap_uy,lap_uz\n";
   for (const auto& pv : v) {
     require(std::isfinite(pv.u.norm() + pv.mean.norm() + pv.laplacian.norm()), "bics probe: the flow at " + point_str(pv.center) + " is not finite");
@@ -155,16 +203,7 @@ int probe(const Args& args) {
     for (const Eigen::Vector3d* q : {&pv.u, &pv.mean, &pv.laplacian}) csv << ',' << (*q)[0] << ',' << (*q)[1] << ',' << (*q)[2];
     csv << '\n';
   }
-  if (out_file.empty()) std::fputs(csv.str().c_str(), stdout);
-  else {
-    const std::string tmp = out_file + ".tmp";
-    {
-      std::ofstream o(tmp);
-      require(bool(o), "-o: cannot write '" + out_file + "'");
-      o << csv.str();
-    }
-    std::filesystem::rename(tmp, out_file);
-  }
+  write_csv(csv.str(), out_file);
   std::fprintf(stderr, "%zu points at t = %g (%s), probe radius %g\n", v.size(), t, state.empty() ? "the scene's start" : state.c_str(), radius);
   return 0;
 }

@@ -6,6 +6,11 @@
 // (Pizzetti's formula); the means over the radii r and r/2 give the velocity at the centre and its
 // Laplacian. The mean over radius r is also Faxen's velocity of a free rigid sphere of that radius
 // placed there (without the disturbance it would make itself).
+//
+// The velocity of a cell is that of its volume centroid, dc/dt = (1/V) int (x - c)(u.n) dA over its
+// surface (the volume mean of the flow inside it; a rigid body's translation). For fixed shapes it is
+// linear in the loads, V[f_1 + f_2] = V[f_1] + V[f_2] - V[0]: with only some cells' loads given it
+// splits a cell's motion into the parts due to each cell's membrane (its own and its neighbours').
 #include <Eigen/Core>
 #include <vector>
 
@@ -25,5 +30,14 @@ struct ProbeValue {
 std::vector<ProbeValue> probe(VelocitySolver& solver, const std::vector<sh::ShVector>& x,
                               const std::vector<sh::ShVector>& f, const std::vector<Body>& bodies,
                               const std::vector<Eigen::Vector3d>& centers, double r);
+
+struct CellMotion {
+  Eigen::Vector3d centroid;  // of the enclosed volume
+  Eigen::Vector3d velocity;  // its velocity
+};
+
+/// The centroid and its velocity for every cell of shapes x, loads f and bodies (one rank).
+std::vector<CellMotion> cell_velocities(VelocitySolver& solver, const std::vector<sh::ShVector>& x,
+                                             const std::vector<sh::ShVector>& f, const std::vector<Body>& bodies);
 
 }  // namespace bics::solver
