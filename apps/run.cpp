@@ -4,7 +4,7 @@
 //   diagnostics.csv   time series, one row per output time (columns: docs/user-guide.md)
 //   summary.json      resolved parameters, final per-cell diagnostics, timing by stage, version
 //   run.h5, run.xmf   cell surfaces (quadrilateral meshes) every output.surfaces_every, for ParaView
-//   checkpoint-*.h5   the last two checkpoints; --resume continues from the newest
+//   checkpoint-*.h5   the newest two checkpoints ([output] checkpoints_kept); --resume continues from the newest
 // A finished run (summary.json present) is never overwritten without --overwrite; an unfinished
 // one is continued with --resume. --max-steps N stops after N steps with a checkpoint (for batch
 // systems with wall-time limits). --from CHECKPOINT starts a new run (into DIR) from the shapes and
@@ -272,7 +272,8 @@ int run(const Args& args) {
     std::snprintf(name, sizeof name, "checkpoint-%09d.h5", sim.steps());
     io::write_checkpoint((dir / name).string(), c);
     auto list = checkpoints(dir);
-    while (list.size() > 2) fs::remove(list.front()), list.erase(list.begin());
+    const std::size_t kept = std::size_t(s.output.checkpoints_kept);
+    while (kept > 0 && list.size() > kept) fs::remove(list.front()), list.erase(list.begin());
   };
 
   std::unique_ptr<io::SurfaceWriter> surfaces;

@@ -354,9 +354,10 @@ Scene parse_scene(const std::string& text, const std::string& name) {
                                        : "wall_order",
              "applies to the two-wall kernel only ([domain] walls = \"two\")");
 
-  const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every", "surfaces", "surfaces_every"}, 1);
+  const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every", "checkpoints_kept", "surfaces", "surfaces_every"}, 1);
   s.output.every = out.number("every", 0.1 / T, 0.0, 1e7 / T, true) * T;
   s.output.checkpoint_every = out.number("checkpoint_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
+  s.output.checkpoints_kept = out.integer("checkpoints_kept", 2, 0, 1000000);
   s.output.surfaces = out.boolean("surfaces", true);
   s.output.surfaces_every = out.number("surfaces_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
 
@@ -566,7 +567,8 @@ std::string describe(const Scene& s) {
     o << ", volume corrected above |dV/V0| = " << s.numerics.volume_correction;
   o << ", t_end = " << s.numerics.t_end << ", GMRES rtol " << s.numerics.gmres_rtol
     << ", near-singular " << (s.numerics.near_singular ? "on" : "off") << "\n";
-  o << "output: every " << s.output.every << ", checkpoints every " << s.output.checkpoint_every;
+  o << "output: every " << s.output.every << ", checkpoints every " << s.output.checkpoint_every
+    << (s.output.checkpoints_kept == 0 ? " (all kept)" : " (the newest " + std::to_string(s.output.checkpoints_kept) + " kept)");
   if (s.output.surfaces) o << ", surfaces (run.h5, run.xmf) every " << s.output.surfaces_every;
   o << "\n";
   for (std::size_t i = 0; i < s.cells.size(); ++i) {

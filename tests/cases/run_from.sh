@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # bics run --from: a new run from another run's checkpoint, at the same or another resolution,
 # continues that run (same p: the same rows; p 6 -> 8: the same cells),
-# and bad uses are refused with nothing written.
+# and bad uses are refused with nothing written; two checkpoints are kept unless [output]
+# checkpoints_kept says otherwise (0: all).
 #   run_from.sh BICS
 set -euo pipefail
 bics=$1
@@ -39,6 +40,11 @@ printf '[[cell]]\nmodel = "capsule"\nCa = 0.2\n[numerics]\np = 6\ndt = 0.01\nt_e
 "$bics" run p6.toml -o full > full.log 2>&1 || { cat full.log; fail "the uninterrupted run"; }
 ck=full/checkpoint-000000020.h5
 [ -s $ck ] || fail "the run keeps its checkpoint at t = 0.2"
+[ "$(ls full/checkpoint-*.h5 | wc -l)" -eq 2 ] || fail "the run keeps its newest two checkpoints"
+sed 's/^checkpoint_every = 0.1/checkpoint_every = 0.1\ncheckpoints_kept = 0/' p6.toml > all.toml
+"$bics" run all.toml -o all > all.log 2>&1 || { cat all.log; fail "the run that keeps all checkpoints"; }
+[ "$(ls all/checkpoint-*.h5 | wc -l)" -eq 3 ] || fail "checkpoints_kept = 0 keeps every checkpoint (t = 0.1, 0.2, 0.3)"
+cmp <(tail -n 1 full/diagnostics.csv) <(tail -n 1 all/diagnostics.csv) || fail "keeping checkpoints changed the run"
 
 # same p: the rows after the checkpoint are the uninterrupted run's
 "$bics" run p6.toml -o same --from $ck > same.log 2>&1 || { cat same.log; fail "--from at the same p"; }

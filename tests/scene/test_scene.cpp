@@ -67,6 +67,16 @@ TEST_CASE("Scene: wrong types and out-of-range values name the key and the allow
                     Contains("[numerics] precondition_every: applies to the semi-implicit integrators only"));
   CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"ros2\"\nprecondition_every = -1\n" + capsule),
                     Contains("out of range"));
+  CHECK_THROWS_WITH(parse("[output]\ncheckpoints_kept = -1\n" + capsule), Contains("checkpoints_kept") && Contains("out of range"));
+  CHECK_THROWS_WITH(parse("[output]\ncheckpoints_kept = 1.5\n" + capsule), Contains("checkpoints_kept"));
+}
+
+TEST_CASE("Scene: the checkpoints kept, two by default, all with 0, and said", "[scene]") {
+  CHECK(parse(capsule).output.checkpoints_kept == 2);
+  CHECK_THAT(scene::describe(parse(capsule)), Contains("(the newest 2 kept)"));
+  const scene::Scene all = parse("[output]\ncheckpoints_kept = 0\n" + capsule);
+  CHECK(all.output.checkpoints_kept == 0);
+  CHECK_THAT(scene::describe(all), Contains("(all kept)"));
 }
 
 TEST_CASE("Scene: the semi-implicit integrators and their preconditioner are resolved and printed", "[scene]") {

@@ -48,6 +48,7 @@ struct Numerics {
 struct Output {
   double every = 0.1;            // diagnostics cadence (time units)
   double checkpoint_every = 1.0;
+  int checkpoints_kept = 2;      // the newest N checkpoints are kept (0: all of them)
   bool surfaces = true;          // run.h5 + run.xmf
   double surfaces_every = 1.0;
 };
