@@ -99,7 +99,7 @@ struct VelocitySolver::Cells {
   // upsampled order), the smooth part on the order-q_wall grid (default p)
   bool split = false;
   std::vector<int> image_order;                          // this rank's cells
-  std::vector<quadrature::SurfaceSources> src_img, src_p;  // this rank's cells; src_p on the q_wall grid
+  std::vector<quadrature::SurfaceSources> src_img, src_p;  // this rank's cells; src_p on the order-p grid
   std::vector<Points> xt_w;                              // this rank's cells' targets on the q_wall grid
   Points yi_all, ni_all, yp_all, np_all;                 // gathered
   std::vector<int> owner_i, owner_p;
@@ -130,8 +130,8 @@ Eigen::RowVector3d VelocitySolver::shift(const Cells& cells, int gi, int gj) con
 
 void VelocitySolver::add_wall_part(const Cells& cells, std::size_t i, const Points& xt, const Points& qi_all,
                                    const Points& qp_all, bool double_layer, Points& acc) const {
-  // images on each cell's image grid, the smooth part on the order-q_wall grid (sums of kernel x
-  // weight) at targets on that grid, brought to the order-p grid by its spherical-harmonic
+  // images on each cell's image grid, the smooth part from sources on the order-p grid (sums of
+  // kernel x weight) at targets on the order-q_wall grid, brought to the order-p grid by its spherical-harmonic
   // expansion; each source cell at its periodic image nearest the target cell (periodic kernels)
   const int gi = cells.first_global + int(i);
   auto skip = [&](int gj) { return double_layer ? cells.c_all[gj] == 0.0 : bool(cells.f_zero_all[gj]); };
@@ -189,10 +189,7 @@ void VelocitySolver::apply_double_layer(const Cells& cells, const std::vector<Po
       const sh::ShTransform& t = cells.image_order[i] == tq_.grid().order() ? tq_ : tnear_;
       const Points ui = quadrature::to_points(t.synthesize(sh::resample(uc[i], cells.image_order[i])));
       mi[i] = quadrature::weighted(ui, cells.src_img[i].w) * cells.c[i];
-      const Points uw = tw_.grid().order() == d_.p
-                            ? u[i]
-                            : quadrature::to_points(tw_.synthesize(sh::resample(uc[i], tw_.grid().order())));
-      mp[i] = quadrature::weighted(uw, cells.src_p[i].w) * cells.c[i];
+      mp[i] = quadrature::weighted(u[i], cells.src_p[i].w) * cells.c[i];
     }
     mi_all = allgather_rows(stack_rows(mi), comm_);
     mp_all = allgather_rows(stack_rows(mp), comm_);
@@ -371,16 +368,14 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
       const sh::ShTransform& t = 2.0 * dmin < zone ? tnear_ : tq_;
       cells.image_order.push_back(t.grid().order());
       cells.src_img.push_back(quadrature::surface_sources(surface::Surface(t, x[i])));
+      // the smooth part's sources always on the order-p grid with the full shape and load: truncated
+      // to a coarser degree, a cell's force and stresslet would change, and with them its far
+      // field, the Hele-Shaw dipoles of all its periodic images; only the targets go coarse
+      cells.src_p.push_back(quadrature::surface_sources(cells.on_p[i]));
       const int pw = tw_.grid().order();
-      if (pw == d_.p) {
-        cells.src_p.push_back(quadrature::surface_sources(cells.on_p[i]));
-      } else {
-        const surface::Surface sw(tw_, sh::resample(x[i], pw));
-        cells.src_p.push_back(quadrature::surface_sources(sw));
-        cells.xt_w.push_back(quadrature::to_points(sw.position()));
-      }
+      if (pw != d_.p) cells.xt_w.push_back(quadrature::to_points(surface::Surface(tw_, sh::resample(x[i], pw)).position()));
       Points fi = quadrature::to_points(t.synthesize(sh::resample(f[i], t.grid().order())));
-      Points fp = quadrature::to_points(pw == d_.p ? tp_.synthesize(f[i]) : tw_.synthesize(sh::resample(f[i], pw)));
+      Points fp = quadrature::to_points(tp_.synthesize(f[i]));
       if (bodies[i].rigid) fi.setZero(), fp.setZero();
       yi.push_back(cells.src_img[i].x);
       ni.push_back(cells.src_img[i].n);

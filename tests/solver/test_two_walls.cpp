@@ -144,3 +144,52 @@ TEST_CASE("A periodic box between two walls with a rigid sphere and a viscous dr
   CHECK(r.big < 1e-3 * r.m);
   CHECK(r.small > 10 * r.big);
 }
+
+TEST_CASE("A periodic box between two walls: the velocities are continuous as a pair of cells crosses half a box",
+          "[solver][walls]") {
+  // Each source cell is taken at its periodic image nearest the target cell: the central image
+  // with the Stokeslet and Blake images on the fine grids and the smooth part on the order-q_wall
+  // grid, the others through the smooth part only. Where the nearest image changes (the cells half
+  // a box apart along the flow) the two sums must agree, also on a coarser smooth-part grid,
+  // whose sources therefore keep the order-p grid (truncated to degree q_wall, each cell's force
+  // and stresslet would change and with them the far field of all its images).
+  auto velocities = [](int wall_order, double dz) {
+    const std::string text =
+        "[domain]\nwalls = \"two\"\ngap = 2.9\nlateral = \"periodic\"\nbox = [10.0, 10.0]\n"
+        "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.02, 0.3, -2.5]\n"
+        "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.03, -0.4, " +
+        std::to_string(-2.5 + dz) + "]\n[numerics]\np = 6\nwall_order = " + std::to_string(wall_order) + "\n";
+    const scene::Scene s = scene::parse_scene(text, "half-box.toml");
+    scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
+    std::vector<sh::ShVector> x = m.initial;
+    x[0] = surface::shapes::smoothly_deformed(x[0], 0.06);  // loaded, and unlike each other
+    x[1] = surface::shapes::smoothly_deformed(x[1], 0.1);
+    // the solver's cell centres, the means of its source points (order 2p): cell 2 moved so that
+    // theirs lie dz apart along the flow
+    const sh::ShTransform tq(2 * s.numerics.p);
+    auto mean_z = [&](const sh::ShVector& xi) { return tq.synthesize(xi[2]).mean(); };
+    x[1] = surface::shapes::transformed(x[1], Eigen::Matrix3d::Identity(),
+                                        Eigen::Vector3d(0.0, 0.0, mean_z(x[0]) + dz - mean_z(x[1])));
+    return m.model->velocity(x);
+  };
+  // the largest difference of the cells' mean velocities (degree 0) between two separations
+  auto change = [](const std::vector<sh::ShVector>& a, const std::vector<sh::ShVector>& b) {
+    double e = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(a[i][c].c[0] - b[i][c].c[0]) * 0.5 / std::sqrt(M_PI));
+    return e;
+  };
+  const double d = 1e-5;
+  for (int q : {6, 4}) {
+    const auto below = velocities(q, 5.0 - d), above = velocities(q, 5.0 + d);
+    const auto far_below = velocities(q, 5.0 - 3 * d), far_above = velocities(q, 5.0 + 3 * d);
+    // across the switch, against the smooth change over the same distance on either side
+    const double jump = change(below, above);
+    const double smooth = 0.5 * (change(far_below, below) + change(above, far_above));
+    INFO("wall_order " << q << ": change across half a box " << jump << ", over 2e-5 R on either side " << smooth);
+    // measured: 4.7e-7 at both orders, against 1.0e-7 on either side (the central image's
+    // Stokeslet and Blake images on the order-2p grid, the others' on the order-p one); 5.6e-5 at
+    // wall_order 4 with the smooth part's sources truncated to degree 4
+    CHECK(jump < smooth + 2e-6);
+  }
+}

@@ -151,9 +151,9 @@ void three_capsules(int p, std::vector<sh::ShVector>& x, std::vector<sh::ShVecto
 }  // namespace
 
 TEST_CASE("The smooth part of the two-wall kernel on a coarser grid (q_wall)", "[solver][walls]") {
-  // The smooth part (G minus the Stokeslet and both walls' Blake images) evaluated with sources
-  // and targets on the order-q_wall grid and brought back by its expansion: the difference from
-  // the order-p grid falls as q_wall grows, and q_wall = p is the default exactly.
+  // The smooth part (G minus the Stokeslet and both walls' Blake images) evaluated from sources on
+  // the order-p grid at targets on the order-q_wall grid and brought back by its expansion: the
+  // difference from the order-p grid falls as q_wall grows, and q_wall = p is the default exactly.
   kernels::TwoWallTable::Options o;
   o.tol = 1e-6;
   const kernels::TwoWallKernel kernel(2.9, o);
@@ -186,8 +186,10 @@ TEST_CASE("The smooth part of the two-wall kernel on a coarser grid (q_wall)", "
     INFO("p = 8, |u| up to 1.6: largest velocity difference at q_wall = 7, 6, 5: " << e7 << ", " << e6 << ", " << e5);
     CHECK(e7 < e6);
     CHECK(e6 < e5);
-    CHECK(e6 < 1e-4);  // measured 5.2e-5 (cell mean 1.0e-5), against 5e-4 between p = 8 and 12
-    CHECK(diff(u5, ref, true) < 3e-4);
+    CHECK(e6 < 1e-4);  // measured 4.8e-5 (cell mean 8.0e-8), against 5e-4 between p = 8 and 12
+    // the cells' mean velocities keep the sources' force and stresslet (sources on the order-p
+    // grid): measured 3.1e-7 at q_wall = 5 (1.4e-4 with the sources truncated to degree 5)
+    CHECK(diff(u5, ref, true) < 1e-6);
   }
   {  // viscosity contrast: the double layer's smooth part in GMRES
     int it0 = 0, it1 = 0;
