@@ -55,9 +55,10 @@ set_tests_properties("cli:accuracy-membrane" PROPERTIES ENVIRONMENT "${BICS_TEST
 add_test(NAME "cli:accuracy-quadrature-bad-pmax" COMMAND bics accuracy quadrature --pmax 99)
 set_tests_properties("cli:accuracy-quadrature-bad-pmax" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "--pmax must lie in \\[8, 36\\]")
+# the cells' mean velocities change by about 7.5e-7 at q = p - 2 (sources on the order-p grid)
 add_test(NAME "cli:accuracy-wall-grid" COMMAND bics accuracy wall-grid --csv --pmax 6)
 set_tests_properties("cli:accuracy-wall-grid" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
-                     PASS_REGULAR_EXPRESSION "wall-grid:p=6,cell-mean,4,4,[0-9.]+e-0[45],")
+                     PASS_REGULAR_EXPRESSION "wall-grid:p=6,cell-mean,4,4,[0-9.]+e-0[67],")
 add_test(NAME "cli:accuracy-drag-bad-pmax" COMMAND bics accuracy drag --pmax 2)
 set_tests_properties("cli:accuracy-drag-bad-pmax" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "--pmax must lie in \\[4, 16\\]")
