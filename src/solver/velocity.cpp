@@ -96,7 +96,8 @@ struct VelocitySolver::Cells {
   mutable std::map<int, std::unique_ptr<quadrature::NearField>> near;
   // kernels that split their regular part (Kernel::splits_regular_part): the wall images on an
   // image grid per cell (the near-field order for a cell within its near zone of a wall, else the
-  // upsampled order), the smooth part on the order-q_wall grid (default p)
+  // upsampled order), the smooth part from the order-p grid at targets on the order-q_wall grid
+  // (default p)
   bool split = false;
   std::vector<int> image_order;                          // this rank's cells
   std::vector<quadrature::SurfaceSources> src_img, src_p;  // this rank's cells; src_p on the order-p grid
@@ -131,8 +132,9 @@ Eigen::RowVector3d VelocitySolver::shift(const Cells& cells, int gi, int gj) con
 void VelocitySolver::add_wall_part(const Cells& cells, std::size_t i, const Points& xt, const Points& qi_all,
                                    const Points& qp_all, bool double_layer, Points& acc) const {
   // images on each cell's image grid, the smooth part from sources on the order-p grid (sums of
-  // kernel x weight) at targets on the order-q_wall grid, brought to the order-p grid by its spherical-harmonic
-  // expansion; each source cell at its periodic image nearest the target cell (periodic kernels)
+  // kernel x weight) at targets on the order-q_wall grid, brought to the order-p grid by its
+  // spherical-harmonic expansion; each source cell at its periodic image nearest the target cell
+  // (periodic kernels)
   const int gi = cells.first_global + int(i);
   auto skip = [&](int gj) { return double_layer ? cells.c_all[gj] == 0.0 : bool(cells.f_zero_all[gj]); };
   for_each_source_block(cells.owner_i, [&](int gj, auto rows) {
@@ -373,7 +375,8 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
       // field, the Hele-Shaw dipoles of all its periodic images; only the targets go coarse
       cells.src_p.push_back(quadrature::surface_sources(cells.on_p[i]));
       const int pw = tw_.grid().order();
-      if (pw != d_.p) cells.xt_w.push_back(quadrature::to_points(surface::Surface(tw_, sh::resample(x[i], pw)).position()));
+      if (pw != d_.p)
+        cells.xt_w.push_back(quadrature::to_points(surface::Surface(tw_, sh::resample(x[i], pw)).position()));
       Points fi = quadrature::to_points(t.synthesize(sh::resample(f[i], t.grid().order())));
       Points fp = quadrature::to_points(tp_.synthesize(f[i]));
       if (bodies[i].rigid) fi.setZero(), fp.setZero();
