@@ -35,7 +35,8 @@ def main():
     ap.add_argument("--box", help="Ly,Lz of the periodic box, for a run without summary.json (unfinished)")
     ap.add_argument("--t0", type=float, default=0.0, help="time of the run's start on the time axis shown (default 0)")
     ap.add_argument("--every", type=float, default=0.0,
-                    help="also print, every T strain units, the y spread (largest minus smallest y, minimum image from cell 1), "
+                    help="also print, every T strain units, the y spread (the width of the narrowest band y0 <= y <= y1, "
+                         "periodic in y, that holds all cells), "
                          "the nearest-neighbour distances and the mirror mismatch")
     a = ap.parse_args()
     if a.box:
@@ -68,6 +69,11 @@ def main():
         for i in range(n):
             out.append(min(math.hypot(wrap(p[i][1] - p[j][1], Ly), wrap(p[i][2] - p[j][2], Lz)) for j in range(n) if j != i))
         return out
+
+    def y_spread(p):  # width of the narrowest periodic band in y holding all cells: Ly less the widest empty gap
+        ys = sorted(q[1] % Ly for q in p)
+        gaps = [b - c for c, b in zip(ys, ys[1:])] + [ys[0] + Ly - ys[-1]]
+        return Ly - max(gaps)
 
     def relative(p):  # positions relative to cell 1, minimum image
         return [(wrap(q[1] - p[0][1], Ly), wrap(q[2] - p[0][2], Lz)) for q in p]
@@ -106,9 +112,8 @@ def main():
         next_t = t[0]
         for k in range(len(t)):
             if t[k] >= next_t - 1e-9 or k == len(t) - 1:
-                ys = [wrap(q[1] - pos[k][0][1], Ly) for q in pos[k]]
                 mm = f"{mirror_mismatch(pos[k]):.3f}" if n <= 6 else "-"
-                print(f"  {t[k]:8.1f}  {max(ys) - min(ys):.3f}  " + " ".join(f"{d:.3f}" for d in nn(pos[k])) + f"  {mm}")
+                print(f"  {t[k]:8.1f}  {y_spread(pos[k]):.3f}  " + " ".join(f"{d:.3f}" for d in nn(pos[k])) + f"  {mm}")
                 next_t = t[k] + a.every
     try:
         import matplotlib
