@@ -14,7 +14,7 @@ A run still going (or stopped) has no summary.json yet: give its box with --box 
 A run started from the positions of another at its time T (a new run from a pattern, --t0 T) is
 shown on that run's time axis.
 
-usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T] [--box Ly,Lz] [--t0 T] [--every T]"""
+usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T] [--box Ly,Lz] [--t0 T] [--every T] [--chain I,J,...]"""
 import argparse
 import csv
 import itertools
@@ -38,7 +38,15 @@ def main():
                     help="also print, every T strain units, the y spread (the width of the narrowest band y0 <= y <= y1, "
                          "periodic in y, that holds all cells), "
                          "the nearest-neighbour distances and the mirror mismatch")
+    ap.add_argument("--chain", help="cells I,J,K,... (numbered from 1) along a chain: with --every, also print their "
+                                    "y spread and the distances between consecutive ones")
     a = ap.parse_args()
+    chain = []
+    if a.chain:
+        try:
+            chain = [int(v) - 1 for v in a.chain.split(",")]
+        except ValueError:
+            raise SystemExit(f"--chain takes cell numbers separated by commas such as 2,4,3 (got '{a.chain}')")
     if a.box:
         try:
             Ly, Lz = (float(v) for v in a.box.split(","))
@@ -61,14 +69,16 @@ def main():
     n = 0
     while f"cell{n + 1}_y" in rows[0]:
         n += 1
+    if any(not 0 <= c < n for c in chain) or len(chain) == 1:
+        raise SystemExit(f"--chain takes two or more of the run's cells 1 ... {n} (got '{a.chain}')")
     t = [a.t0 + float(r["t"]) for r in rows]
     pos = [[(float(r[f"cell{i + 1}_x"]), float(r[f"cell{i + 1}_y"]), float(r[f"cell{i + 1}_z"])) for i in range(n)] for r in rows]
 
-    def nn(p):  # nearest-neighbour distance of each cell (minimum image in y, z)
-        out = []
-        for i in range(n):
-            out.append(min(math.hypot(wrap(p[i][1] - p[j][1], Ly), wrap(p[i][2] - p[j][2], Lz)) for j in range(n) if j != i))
-        return out
+    def dist(p, i, j):  # distance of cells i and j in the (y, z) plane, minimum image
+        return math.hypot(wrap(p[i][1] - p[j][1], Ly), wrap(p[i][2] - p[j][2], Lz))
+
+    def nn(p):  # nearest-neighbour distance of each cell
+        return [min(dist(p, i, j) for j in range(n) if j != i) for i in range(n)]
 
     def y_spread(p):  # width of the narrowest periodic band in y holding all cells: Ly less the widest empty gap
         ys = sorted(q[1] % Ly for q in p)
@@ -108,12 +118,17 @@ def main():
     if n <= 6:
         print(f"  mirror symmetry about the flow direction: mismatch {mirror_mismatch(final):.3f} R")
     if a.every > 0:
-        print("  t, y spread, nearest-neighbour distances, mirror mismatch:")
+        print("  t, y spread, nearest-neighbour distances, mirror mismatch"
+              + (f"; cells {a.chain}: y spread, distances along the chain:" if chain else ":"))
         next_t = t[0]
         for k in range(len(t)):
             if t[k] >= next_t - 1e-9 or k == len(t) - 1:
                 mm = f"{mirror_mismatch(pos[k]):.3f}" if n <= 6 else "-"
-                print(f"  {t[k]:8.1f}  {y_spread(pos[k]):.3f}  " + " ".join(f"{d:.3f}" for d in nn(pos[k])) + f"  {mm}")
+                line = f"  {t[k]:8.1f}  {y_spread(pos[k]):.3f}  " + " ".join(f"{d:.3f}" for d in nn(pos[k])) + f"  {mm}"
+                if chain:
+                    line += f"  ; {y_spread([pos[k][c] for c in chain]):.3f}  " + " ".join(
+                        f"{dist(pos[k], c, c1):.3f}" for c, c1 in zip(chain, chain[1:]))
+                print(line)
                 next_t = t[k] + a.every
     try:
         import matplotlib
