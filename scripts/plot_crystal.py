@@ -47,6 +47,8 @@ def main():
             chain = [int(v) - 1 for v in a.chain.split(",")]
         except ValueError:
             raise SystemExit(f"--chain takes cell numbers separated by commas such as 2,4,3 (got '{a.chain}')")
+        if a.every <= 0:
+            raise SystemExit("--chain is printed with the table of --every T: add --every (for example --every 40)")
     if a.box:
         try:
             Ly, Lz = (float(v) for v in a.box.split(","))
