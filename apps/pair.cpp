@@ -380,7 +380,7 @@ int pair(const Args& args) {
         last_window = last;
       }
       if (rank == 0 && orbit.size() % 50 == 1)
-        std::fprintf(stderr, "W = %g R: t = %.4g  dZ = %.4f (%.4f W)  dX = %.4f\n", W, sim.time(), orbit.back().dZ,
+        std::fprintf(stderr, "W = %g R: t = %.10g  dZ = %.4f (%.4f W)  dX = %.4f\n", W, sim.time(), orbit.back().dZ,
                      orbit.back().dZ / W, orbit.back().dX);
       if (stop_here && !stationary) return stop(), 0;
     }

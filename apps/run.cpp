@@ -318,7 +318,7 @@ int run(const Args& args) {
       if (rank == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_end - sim.time());
-        std::fprintf(stderr, "t = %.4g / %.4g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n", sim.time(), t_end,
+        std::fprintf(stderr, "t = %.10g / %.10g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n", sim.time(), t_end,
                      sim.steps(), sim.last_dt(), gmres_iterations(), el, left);
       }
     }
