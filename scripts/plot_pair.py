@@ -112,8 +112,11 @@ def summary(cols, t_from, per):
             k = min(after, key=lambda j: cols["gap"][j])
             line += f"; from t = {t_from:g}: {cols['gap'][k]:.3f} R at t = {t[k]:g}"
         print(line)
-    if "cell1_angle" not in cols:
+    if f"cell{cells[0]}_angle" not in cols:
         print("no orientation angles in this file: no tumbles, no periods")
+        return
+    if max(cols.get(f"cell{cells[0]}_D", [1.0])) < 1e-3:
+        print(f"cell {cells[0]} stays (nearly) spherical, D < 1e-3: its orientation is not defined, no tumbles, no periods")
         return
     tumble = {c: tumbles(t, cols[f"cell{c}_angle"]) for c in cells if f"cell{c}_angle" in cols}
     first = tumble[cells[0]]
@@ -124,10 +127,10 @@ def summary(cols, t_from, per):
             print(f"cell {c} tumbles within 0.01 of cell {cells[0]}")
         else:
             print(f"cell {c} tumbles at t = " + (", ".join(f"{s:.2f}" for s in other) or "never"))
-    if "cell1_D" in cols:
-        d = [v for s, v in zip(t, cols["cell1_D"]) if s >= t_from]
+    if f"cell{cells[0]}_D" in cols:
+        d = [v for s, v in zip(t, cols[f"cell{cells[0]}_D"]) if s >= t_from]
         if d:
-            print(f"cell 1's D from t = {t_from:g}: {min(d):.3f} ... {max(d):.3f}")
+            print(f"cell {cells[0]}'s D from t = {t_from:g}: {min(d):.3f} ... {max(d):.3f}")
     ends = [s for s in first if s >= t_from][::per]
     if len(ends) < 2:
         print(f"fewer than {per + 1} tumbles from t = {t_from:g}: no whole period of {per} tumbles")
@@ -138,6 +141,9 @@ def summary(cols, t_from, per):
     for t0, t1 in zip(ends, ends[1:]):
         m = mean_over(t, cols["dZ"], t0, t1)
         inside = [j for j in range(len(t)) if t0 <= t[j] <= t1]
+        if not inside:
+            sys.exit(f"no row between the tumbles at t = {t0:.2f} and {t1:.2f}: the rows are too sparse for "
+                     "periods (give the run a smaller output.every, or a larger --period)")
         lo = min(inside, key=lambda j: cols["dZ"][j])
         hi = max(inside, key=lambda j: cols["dZ"][j])
         dx = [cols["dX"][j] for j in inside]
@@ -158,7 +164,8 @@ def main():
     ap.add_argument("figure", nargs="?", help="the figure to write (not with --summary)")
     ap.add_argument("--summary", action="store_true", help="print the run's checks, tumbles and period means instead")
     ap.add_argument("--from", dest="t_from", type=float, default=0.0,
-                    help="with --summary: periods start at the first tumble at or after this time (default 0)")
+                    help="with --summary: the closest gap and D also from this time, and the periods from the first "
+                         "tumble at or after it (default 0)")
     ap.add_argument("--period", type=int, default=1, help="with --summary: tumbles per period (default 1)")
     a = ap.parse_args()
     if a.period < 1:

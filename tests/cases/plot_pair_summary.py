@@ -82,6 +82,19 @@ with tempfile.TemporaryDirectory() as tmp:
     check("periods of 1 tumble(s) from t = 13.50:" in r.stdout, "--from starts at the first tumble after it")
     check("closest gap 5.800 R at t = 0; from t = 10: 5.818 R at t = 18" in r.stdout, "closest gap from --from")
 
+    sphere = os.path.join(tmp, "spheres.csv")
+    with open(path) as f, open(sphere, "w") as g:
+        head = f.readline()
+        g.write(head)
+        iD = head.strip().split(",").index("cell1_D")
+        for line in f:
+            v = line.strip().split(",")
+            v[iD] = "0"
+            g.write(",".join(v) + "\n")
+    r = run(sphere, "--summary")
+    check(r.returncode == 0 and "D < 1e-3: its orientation is not defined, no tumbles" in r.stdout
+          and "tumbles (through upright)" not in r.stdout, "no tumbles for spherical cells")
+
     r = run(path, "--summary", "--period", "0")
     check(r.returncode != 0 and "--period takes a whole number of tumbles" in r.stderr, "--period 0 refused")
     r = run(path)
