@@ -2,7 +2,7 @@
 """Plot, or summarise, the pair separation dZ(t) and dX(t) of a two-cell run (bics run ... diagnostics.csv).
 
     /usr/bin/python3 scripts/plot_pair.py out/default/diagnostics.csv out/default/pair.png
-    /usr/bin/python3 scripts/plot_pair.py out/rbc-pair-skalak/diagnostics.csv --summary --from 40 --period 2
+    /usr/bin/python3 scripts/plot_pair.py out/rbc-pair-skalak/diagnostics.csv --summary --from 30 --period 2
 
 --summary prints, instead of drawing, what a long pair run is judged by: each cell's largest volume
 and area errors and its largest |y| (the mirror asymmetry about y = 0 of a pair started in the
@@ -18,6 +18,8 @@ import argparse
 import csv
 import math
 import sys
+
+import numpy as np
 
 
 def read(src):
@@ -77,19 +79,11 @@ def tumbles(t, angle):
     return times
 
 
-def interp(t, y, s):
-    for i in range(1, len(t)):
-        if t[i] >= s:
-            return y[i - 1] + (s - t[i - 1]) / (t[i] - t[i - 1]) * (y[i] - y[i - 1])
-    return y[-1]
-
-
 def mean_over(t, y, t0, t1):
     """Time-weighted (trapezoidal) mean of y over [t0, t1], the ends interpolated."""
-    ts = [t0] + [s for s in t if t0 < s < t1] + [t1]
-    ys = [interp(t, y, s) for s in ts]
-    area = sum(0.5 * (ys[i] + ys[i - 1]) * (ts[i] - ts[i - 1]) for i in range(1, len(ts)))
-    return area / (t1 - t0)
+    t = np.asarray(t)
+    ts = np.concatenate(([t0], t[(t > t0) & (t < t1)], [t1]))
+    return np.trapz(np.interp(ts, t, y), ts) / (t1 - t0)
 
 
 def summary(cols, t_from, per):
