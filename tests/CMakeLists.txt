@@ -172,8 +172,9 @@ set_tests_properties("cli:pair-bad-rule" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV
 add_test(NAME "cli:pair-bad-dx-rel" COMMAND bics pair --dx-rel 1.5)
 set_tests_properties("cli:pair-bad-dx-rel" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "--dx-rel must lie in")
-# scripts/plot_pair.py --summary (tumbles, period means) on a made-up pair with known answers
-add_test(NAME "scripts:plot-pair-summary" COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/plot_pair_summary.py ${PROJECT_SOURCE_DIR}/scripts/plot_pair.py)
+# scripts/plot_pair.py --summary (tumbles, period means) on a made-up pair with known answers; by
+# /usr/bin/python3, the interpreter scripts/setup.sh gives numpy (another python3 may come first on PATH)
+add_test(NAME "scripts:plot-pair-summary" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/plot_pair_summary.py ${PROJECT_SOURCE_DIR}/scripts/plot_pair.py)
 set_tests_properties("scripts:plot-pair-summary" PROPERTIES PASS_REGULAR_EXPRESSION "plot_pair_summary: all checks passed")
 # bics probe: the flow at points of a saved pair state (symmetry), and bad points refused
 add_test(NAME "cases:probe" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/probe.sh $<TARGET_FILE:bics> ${PROJECT_SOURCE_DIR})
