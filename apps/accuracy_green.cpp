@@ -14,6 +14,7 @@
 
 #include "bics/kernels/two_wall.hpp"
 #include "bics/util/error.hpp"
+#include "parse.hpp"
 #include "commands.hpp"
 #include "table.hpp"
 
@@ -44,7 +45,7 @@ int accuracy_green(const Args& args) {
     else if (args[i] == "--gap") W = value();
     else if (args[i] == "--tolmin") tolmin = value();
     else if (args[i].rfind("-", 0) == 0 && args[i].rfind("--", 0) != 0) {
-      if (i + 1 < args.size() && args[i + 1][0] != '-') ++i;  // a PETSc option and its value
+      i += petsc_option(args, i, "bics accuracy green") - 1;
     } else throw Error("bics accuracy green: unknown argument '" + args[i] + "'; " + usage);
   }
   require(pairs >= 10 && pairs <= 100000, "--pairs must lie in [10, 100000]");

@@ -56,6 +56,7 @@ int green(const Args& args) {
       box_z = parse_number(a, v.substr(c + 1));
       require(box_y > 0 && box_z > 0, "--periodic: the box lengths must be positive");
     }
+    else if (a.size() > 1 && a[0] == '-' && a[1] != '-') i += petsc_option(args, i, "bics green") - 1;
     else throw Error("bics green: unknown argument '" + a + "'; " + green_usage);
   }
   require(!walls.empty(), std::string("bics green needs --walls none|one|two; ") + green_usage);

@@ -13,28 +13,36 @@ struct CommandHelp {
 
 const CommandHelp helps[] = {
     {"run",
-     "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT] [--max-steps N]\n"
-     "                [PETSc options]\n"
+     "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT [--allow-changed KEY,...]]\n"
+     "                [--max-steps N] [PETSc options]\n"
      "\n"
      "Runs the scene SCENE (TOML, docs/user-guide.md) and writes into DIR (default out/<scene name>):\n"
      "summary.json, diagnostics.csv, run.h5 + run.xmf (surfaces for ParaView) and checkpoints.\n"
      "\n"
      "  -o DIR          output directory\n"
      "  --overwrite     replace the outputs of an earlier run in DIR\n"
-     "  --resume        continue from DIR's last checkpoint (also on another number of ranks; a\n"
-     "                  later t_end continues a finished run, fixed steps go on with the scene's dt)\n"
+     "  --resume        continue from DIR's newest checkpoint that reads back whole (also on another\n"
+     "                  number of ranks; a later t_end continues a finished run, fixed steps go on\n"
+     "                  with the scene's dt). The scene must define the same run as the checkpoint\n"
+     "                  says: only numerics.t_end, dt, volume_correction, kernel_cache and [output]\n"
+     "                  may change; any other difference is refused, naming the key and both values\n"
      "  --from FILE     start a new run in DIR from another run's checkpoint FILE: its time, shapes\n"
      "                  (resampled to the scene's p) and reference volumes and areas; to go on at\n"
-     "                  another resolution or time step\n"
-     "  --max-steps N   stop after N steps (a checkpoint is written; --resume goes on)\n"
+     "                  another resolution or time step. A changed domain or cell parameter is\n"
+     "                  refused unless named in --allow-changed (cell.Ca: every cell's Ca; cell2.Ca:\n"
+     "                  the second cell's); allowed changes are noted and kept in summary.json\n"
+     "  --max-steps N   stop after N >= 1 steps (a checkpoint is written; --resume goes on)\n"
      "\n"
      "Cells are shared among MPI ranks: mpirun -n 2 bics run SCENE. PETSc options such as\n"
-     "-log_view (time by stage) and -ksp_monitor (GMRES residuals) follow the arguments.\n"},
+     "-log_view (time by stage) and -bics_ksp_monitor (GMRES residuals) follow the arguments; a\n"
+     "single-dash option of no PETSc family is refused, and one that nothing used is an error.\n"},
     {"check",
-     "usage: bics check SCENE\n"
+     "usage: bics check SCENE [-o DIR]\n"
      "\n"
      "Parses and validates SCENE, prints the resolved parameters, the dimensionless groups and the\n"
-     "effects the run would compute. Writes nothing; exit status 0 for a valid scene, 1 otherwise.\n"},
+     "effects the run would compute, and checks the paths a run would write: the output directory\n"
+     "(DIR, default out/<scene name>) and numerics.kernel_cache. Writes nothing; exit status 0 for a\n"
+     "valid scene, 1 otherwise.\n"},
     {"pair",
      "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D]\n"
      "                 [--ca CA] [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P]\n"

@@ -12,6 +12,7 @@
 // Every subcommand accepts PETSc options (-log_view, -help, ...) after its own arguments.
 #include <petscsys.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -21,15 +22,16 @@
 #include "bics/util/petsc_env.hpp"
 #include "bics/version.hpp"
 #include "commands.hpp"
+#include "parse.hpp"
 
 namespace {
 const char* usage =
     "usage: bics COMMAND [ARGS] [PETSc options]\n"
     "\n"
     "commands:\n"
-    "  run SCENE [-o DIR] [--overwrite|--resume] [--max-steps N]\n"
+    "  run SCENE [-o DIR] [--overwrite|--resume|--from CHECKPOINT [--allow-changed KEY,...]] [--max-steps N]\n"
     "                           run a scene: diagnostics.csv, summary.json, checkpoints\n"
-    "  check SCENE              validate a scene, print its parameters and active effects\n"
+    "  check SCENE [-o DIR]     validate a scene and the paths a run writes, print its parameters and active effects\n"
     "  pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,...] [--box Ly,Lz] [--t-max T]\n"
     "                           pair interaction between two walls until dZ is stationary\n"
     "  probe SCENE [--state FILE] --at x,y,z | --line x,y,z:x,y,z:N [--radius R] [-o FILE]\n"
@@ -45,6 +47,31 @@ const char* usage =
     "  help                     this text\n"
     "\n"
     "bics COMMAND --help describes a command's options and outputs.\n";
+}
+
+// PETSc options that nothing used: a misspelling, or an option for a part this command did not run
+// (-bics_ksp_monitor where nothing needed GMRES). Reported as an error once the command is done.
+bool report_unused_petsc_options(bool root) {
+  // options read only in PetscFinalize, still to come, count as used
+  for (const char* n : {"-log_view", "-log_summary", "-log_all", "-log_trace", "-options_left", "-objects_dump", "-malloc_dump",
+                        "-malloc_view", "-memory_view", "-malloc_debug", "-log_view_memory", "-history", "-info", "-help"}) {
+    PetscBool f = PETSC_FALSE;
+    PetscOptionsHasName(nullptr, nullptr, n, &f);
+  }
+  PetscInt n = 0;
+  char **names = nullptr, **values = nullptr;
+  if (PetscOptionsLeftGet(nullptr, &n, &names, &values) != 0) return false;
+  bool any = false;
+  const auto& given = bics::app::petsc_options_given();
+  for (PetscInt i = 0; i < n; ++i) {
+    if (std::find(given.begin(), given.end(), "-" + std::string(names[i])) == given.end()) continue;  // bics's own
+    any = true;
+    if (root)
+      std::fprintf(stderr, "bics: error: the PETSc option -%s was never used: misspelt, or for a solver this command did not need "
+                         "(the command itself completed)\n", names[i]);
+  }
+  PetscOptionsLeftRestore(nullptr, &n, &names, &values);
+  return any;
 }
 
 int main(int argc, char** argv) {
@@ -72,12 +99,14 @@ int main(int argc, char** argv) {
       if (root) std::printf("bics %s\n", bics::version);
       return 0;
     }
-    if (cmd == "accuracy") return bics::app::accuracy(args);
-    if (cmd == "green") return bics::app::green(args);
-    if (cmd == "check") return bics::app::check(args);
-    if (cmd == "run") return bics::app::run(args);
-    if (cmd == "pair") return bics::app::pair(args);
-    if (cmd == "probe") return bics::app::probe(args);
+    int rc = -1;
+    if (cmd == "accuracy") rc = bics::app::accuracy(args);
+    if (cmd == "green") rc = bics::app::green(args);
+    if (cmd == "check") rc = bics::app::check(args);
+    if (cmd == "run") rc = bics::app::run(args);
+    if (cmd == "pair") rc = bics::app::pair(args);
+    if (cmd == "probe") rc = bics::app::probe(args);
+    if (rc >= 0) return rc == 0 && report_unused_petsc_options(root) ? 1 : rc;
     if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), usage);
     return 2;
   } catch (const bics::Error& e) {

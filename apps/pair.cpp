@@ -29,6 +29,8 @@
 #include "bics/scene/build.hpp"
 #include "bics/surface/surface.hpp"
 #include "bics/util/error.hpp"
+#include "parse.hpp"
+#include "paths.hpp"
 #include "bics/util/mpi.hpp"
 #include "commands.hpp"
 
@@ -127,7 +129,7 @@ int pair(const Args& args) {
     else if (a == "--volume-correction") volume_correction = parse_value(a, value());
     else if (a == "--max-steps") max_steps = long(parse_value(a, value()));
     else if (a.rfind("--", 0) == 0 || a == "-h") throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
-    else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
+    else if (a[0] == '-') i += petsc_option(args, i, "bics pair") - 1;
     else throw Error("bics pair takes no positional arguments (got '" + a + "'); " + pair_usage);
   }
   require(model == "capsule" || model == "rbc" || model == "rigid",
@@ -241,6 +243,14 @@ int pair(const Args& args) {
                 "); repeat the command that started it to continue it, write this one elsewhere with -o, or remove " +
                 state_path(W).string() + " to start that gap anew");
   }
+  // every gap's scene is valid and the output directory writable before anything is written
+  for (double W : gaps) {
+    std::ostringstream te;
+    te.precision(12);
+    te << "t_end = " << t_max << "\n";
+    scene::parse_scene(scene_key(W) + te.str(), "pair W = " + std::to_string(W));
+  }
+  check_output_directory(out_dir, "-o");
   if (rank == 0) fs::create_directories(dir);
   MPI_Barrier(comm);
   auto write_table = [&]() {
@@ -334,7 +344,8 @@ int pair(const Args& args) {
     const auto t0 = std::chrono::steady_clock::now();
     auto wall_now = [&] { return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     auto save_state = [&]() {
-      const io::Checkpoint c = io::snapshot(sim, p, comm, wall_now());
+      io::Checkpoint c = io::snapshot(sim, p, comm, wall_now());
+      c.definition = scene::definition(s);
       if (rank == 0) io::write_checkpoint(state_path(W).string(), c);
     };
     if (!continued) record();

@@ -104,7 +104,7 @@ int probe(const Args& args) {
     }
     else if (a == "-o") out_file = value();
     else if (a.rfind("--", 0) == 0) throw Error("bics probe: unknown option '" + a + "'; " + probe_usage);
-    else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
+    else if (a[0] == '-') i += petsc_option(args, i, "bics probe") - 1;
     else if (scene_path.empty()) scene_path = a;
     else throw Error("bics probe takes one scene (got '" + scene_path + "' and '" + a + "'); " + probe_usage);
   }

@@ -28,6 +28,8 @@
 #include "bics/scene/build.hpp"
 #include "bics/sh/coeffs.hpp"
 #include "bics/util/error.hpp"
+#include "parse.hpp"
+#include "paths.hpp"
 #include "bics/util/log.hpp"
 #include "bics/util/mpi.hpp"
 #include "bics/version.hpp"
@@ -63,6 +65,59 @@ std::string json_escape(const std::string& s) {
   return o;
 }
 
+// the stresslet columns: cells without viscosity contrast, where it is the membrane load's moment
+bool has_stresslets(const scene::Scene& s) {
+  bool st = true;
+  for (const auto& c : s.cells) st = st && c.model != "rigid" && c.viscosity_ratio == 1.0;
+  return st;
+}
+
+std::string csv_header(const scene::Scene& s) {
+  const std::size_t ncells = s.cells.size();
+  std::string h = "t,step,dt,gmres_iterations";
+  for (std::size_t i = 1; i <= ncells; ++i)
+    for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "D", "angle", "volume_error", "area_error"})
+      h += ",cell" + std::to_string(i) + "_" + q;
+  if (has_stresslets(s))
+    for (std::size_t i = 1; i <= ncells; ++i) h += ",cell" + std::to_string(i) + "_Sxx,cell" + std::to_string(i) + "_Sxz";
+  if (ncells == 2) h += ",dX,dY,dZ,gap";
+  return h;
+}
+
+// The header and rows of diagnostics.csv up to time t (a resumed run's checkpoint): the header must
+// be this scene's, every row whole. Only the last line may be cut short (a run killed while writing
+// it, after its last checkpoint); it is dropped.
+std::vector<std::string> rows_until(const fs::path& csv, double t, const std::string& header) {
+  std::ifstream in(csv);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  const std::string fix = "; restore it from a copy, or start the run anew with --overwrite";
+  require(!lines.empty() && lines[0] == header, csv.string() + " does not begin with this scene's header" + fix);
+  const auto fields = std::count(header.begin(), header.end(), ',');
+  std::vector<std::string> keep = {lines[0]};
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    char* end = nullptr;
+    const double ti = std::strtod(l.c_str(), &end);
+    const bool whole = std::count(l.begin(), l.end(), ',') == fields && end != l.c_str() && *end == ',' && std::isfinite(ti);
+    if (!whole) {
+      require(i + 1 == lines.size(), csv.string() + ":" + std::to_string(i + 1) + " is damaged (not a whole row)" + fix);
+      break;
+    }
+    if (ti > t + 1e-12 * std::max(1.0, std::abs(t))) break;
+    keep.push_back(l);
+  }
+  require(keep.size() > 1, csv.string() + " holds no row up to the checkpoint's t = " + std::to_string(t) + fix);
+  return keep;
+}
+
+// --from starts a new run from another run's state: its numerics may differ, and its cells'
+// initial centers and axes are replaced by the state
+bool from_may_change(const std::string& k) {
+  return k.rfind("numerics.", 0) == 0 ||
+         (k.rfind("cell", 0) == 0 && (k.find(".center") != std::string::npos || k.find(".axis") != std::string::npos));
+}
+
 std::vector<fs::path> checkpoints(const fs::path& dir) {
   std::vector<fs::path> out;
   if (!fs::exists(dir)) return out;
@@ -81,7 +136,9 @@ int run(const Args& args) {
   std::string from;  // --from: a checkpoint of another run to start from
   bool overwrite = false, resume = false;
   long max_steps = -1;
-  const std::string usage = "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT] [--max-steps N]";
+  std::vector<std::string> allowed;  // --allow-changed: definition keys --from may change
+  const std::string usage =
+      "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT [--allow-changed KEY,...]] [--max-steps N]";
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--output") {
@@ -93,6 +150,12 @@ int run(const Args& args) {
       from = args[++i];
     }
     else if (a == "--resume") resume = true;
+    else if (a == "--allow-changed") {
+      require(i + 1 < args.size(), "--allow-changed needs keys such as cell.Ca or cell2.Ca,domain.gap; " + usage);
+      std::stringstream ss(args[++i]);
+      for (std::string k; std::getline(ss, k, ',');)
+        if (!k.empty()) allowed.push_back(k);
+    }
     else if (a == "--max-steps") {
       require(i + 1 < args.size(), "--max-steps needs a number; " + usage);
       const std::string& v = args[++i];
@@ -102,9 +165,9 @@ int run(const Args& args) {
       } catch (const std::exception&) {
         n = 0;
       }
-      require(n == v.size() && n > 0 && max_steps >= 0, "--max-steps takes a whole number >= 0 (got '" + v + "')");
+      require(n == v.size() && n > 0 && max_steps >= 1, "--max-steps takes a whole number >= 1 (got '" + v + "')");
     } else if (a.rfind("--", 0) == 0) throw Error("bics run: unknown option '" + a + "'; " + usage);
-    else if (a[0] == '-') { if (i + 1 < args.size() && args[i + 1][0] != '-') ++i; }  // PETSc option
+    else if (a[0] == '-') i += petsc_option(args, i, "bics run") - 1;
     else if (scene_path.empty()) scene_path = a;
     else throw Error("bics run takes one scene (got '" + scene_path + "' and '" + a + "'); " + usage);
   }
@@ -112,7 +175,11 @@ int run(const Args& args) {
   require(!(overwrite && resume), "--overwrite and --resume exclude each other: continue a run or start it anew");
   require(!(resume && !from.empty()),
           "--resume and --from exclude each other: --resume continues the run in -o DIR, --from starts a new one from another run's checkpoint");
+  require(allowed.empty() || !from.empty(),
+          "--allow-changed goes with --from (a new run from a checkpoint); --resume continues a run only as it was defined");
   const scene::Scene s = scene::load_scene(scene_path);  // validates; nothing written yet
+  const auto definition = scene::definition(s);
+  std::vector<std::string> changed;  // --from: the definition keys that differ and were allowed
   io::Checkpoint start;  // --from: read and checked before anything is written
   if (!from.empty()) {
     require(fs::is_regular_file(from), "--from: no checkpoint file '" + from + "'");
@@ -123,11 +190,71 @@ int run(const Args& args) {
     require(start.time < s.numerics.t_end, "--from: the checkpoint is at t = " + std::to_string(start.time) +
                                                ", not before the scene's t_end; raise t_end");
   }
+  if (!from.empty() && start.definition.empty()) {
+    changed.push_back("(none compared: the checkpoint was written by an earlier bics, without its run's definition)");
+  } else if (!from.empty()) {
+    // a new run from another run's state: its numerics may differ; the domain and the cells'
+    // parameters (not their initial centers and axes, which the state replaces) only if allowed
+    std::vector<std::string> refused;
+    for (const std::string& d : io::definition_changes(start.definition, definition, from_may_change)) {
+      const std::string key = d.substr(0, d.find(':'));
+      const std::string generic = key.rfind("cell", 0) == 0 && key.find('.') != std::string::npos
+                                      ? "cell" + key.substr(key.find('.'))
+                                      : key;
+      const bool ok = std::find(allowed.begin(), allowed.end(), key) != allowed.end() ||
+                      std::find(allowed.begin(), allowed.end(), generic) != allowed.end();
+      (ok ? changed : refused).push_back(d);
+    }
+    if (!refused.empty()) {
+      std::string m = "--from: the scene changes what defined the run of " + from + ":";
+      for (const auto& r : refused) m += "\n  " + r;
+      throw Error(m + "\nundo the change, or allow it explicitly with --allow-changed KEY[,KEY...] (cell.Ca: every cell's Ca)");
+    }
+  }
   if (out_dir.empty()) out_dir = "out/" + fs::path(scene_path).stem().string();
+  check_output_directory(out_dir, "-o");
+  if (!s.numerics.kernel_cache.empty() && s.walls == "two") check_cache_file(s.numerics.kernel_cache);
   const fs::path dir(out_dir);
   const bool finished = fs::exists(dir / "summary.json");
   const auto ckpts = checkpoints(dir);
   if (resume) require(!ckpts.empty(), "--resume: " + out_dir + " holds no checkpoint to continue from");
+  // --resume: the newest checkpoint that reads back whole (a damaged one is passed over, and said
+  // so), and the scene must define the same run
+  io::Checkpoint resumed;
+  std::vector<std::string> notes;
+  if (resume) {
+    std::string why;
+    for (auto it = ckpts.rbegin(); it != ckpts.rend(); ++it) {
+      try {
+        resumed = io::read_checkpoint(it->string());
+      } catch (const Error& e) {
+        why += std::string("\n  ") + e.what();
+        notes.push_back(std::string(e.what()) + "; passed over");
+        continue;
+      }
+      if (it != ckpts.rbegin()) notes.push_back("resuming from the older checkpoint " + it->string());
+      why.clear();
+      break;
+    }
+    require(why.empty(), "--resume: no checkpoint in " + out_dir + " can be read:" + why +
+                             "\nstart the run anew with --overwrite");
+    if (resumed.definition.empty()) {
+      notes.push_back("the checkpoint was written by an earlier bics, without its run's definition: the scene could not be compared with it");
+    } else {
+      const std::vector<std::string> d = io::definition_changes(resumed.definition, definition);
+      if (!d.empty()) {
+        std::string m = "--resume: the scene differs from the run in " + out_dir + ":";
+        for (const auto& x : d) m += "\n  " + x;
+        throw Error(m + "\nundo the change to continue that run, or start a new one from its checkpoint with --from " +
+                    ckpts.back().string() + " -o NEW_DIR (--allow-changed KEY for a cell parameter)");
+      }
+    }
+    notes.push_back("resuming: numerics.t_end, numerics.dt, numerics.volume_correction, numerics.kernel_cache and [output] are taken from the scene; everything else must match the run");
+  }
+  // --resume: the diagnostics rows up to the checkpoint's time, checked before anything is written
+  const fs::path csv = dir / "diagnostics.csv";
+  std::vector<std::string> keep;
+  if (resume && fs::exists(csv)) keep = rows_until(csv, resumed.time, csv_header(s));
   if (!from.empty())
     require(fs::weakly_canonical(fs::absolute(from).parent_path()) != fs::weakly_canonical(fs::absolute(dir)),
             "--from: the checkpoint lies in the output directory " + out_dir + "; continue that run with --resume, or write the new one elsewhere with -o");
@@ -153,7 +280,7 @@ int run(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   double wall_before = 0.0;  // --resume: the wall time of the run's earlier parts
   if (resume || !from.empty()) {
-    const io::Checkpoint c = resume ? io::read_checkpoint(ckpts.back().string()) : start;
+    const io::Checkpoint& c = resume ? resumed : start;
     if (resume) wall_before = c.wall_seconds;
     const bool adaptive = s.numerics.integrator == "adaptive";
     const double dt = resume && adaptive ? c.dt : s.numerics.dt;
@@ -163,6 +290,15 @@ int run(const Args& args) {
     if (rank == 0 && !resume) {
       const std::string how = q == p ? "as they are" : (q < p ? "padded" : "truncated") + std::string(" to p = ") + std::to_string(p);
       std::fprintf(stderr, "starting from %s at t = %g: shapes of order %d %s, dt = %g\n", from.c_str(), c.time, q, how.c_str(), dt);
+    }
+    // the state must lie in this domain (a --from of another gap, or a damaged state)
+    for (std::size_t i = 0; i < c.shapes.size() && s.walls != "none"; ++i) {
+      const double lo = surface::extreme_coordinate(c.shapes[i], 0, -1, 2 * q);
+      const double hi = surface::extreme_coordinate(c.shapes[i], 0, 1, 2 * q);
+      const bool out = s.walls == "one" ? lo <= s.wall : (lo <= -0.5 * s.gap || hi >= 0.5 * s.gap);
+      require(!out, std::string(resume ? "--resume" : "--from") + ": in the state at t = " + std::to_string(c.time) + " cell " +
+                        std::to_string(i + 1) + " spans x = " + std::to_string(lo) + " ... " + std::to_string(hi) +
+                        ", beyond a wall of this scene's domain; start from a state that fits between its walls");
     }
     // on --resume a checkpoint of another order is refused by restore (run.h5's mesh is fixed)
     io::restore(sim, c, rm.first, int(rm.initial.size()), dt, resume ? -1 : p);
@@ -179,35 +315,21 @@ int run(const Args& args) {
   }
   MPI_Barrier(comm);
 
-  // the stresslet columns: cells without viscosity contrast, where it is the membrane load's moment
-  bool stresslets = true;
-  for (const auto& c : s.cells) stresslets = stresslets && c.model != "rigid" && c.viscosity_ratio == 1.0;
-  // CSV: header, or on resume the rows up to the checkpoint's time
-  const fs::path csv = dir / "diagnostics.csv";
+  const bool stresslets = has_stresslets(s);
+  // CSV: header, or on resume the rows up to the checkpoint's time (written to a temporary file
+  // renamed into place, so that an interruption loses nothing)
   std::ofstream out;
   if (rank == 0) {
-    std::vector<std::string> keep;
-    if (resume && fs::exists(csv)) {
-      std::ifstream in(csv);
-      std::string line;
-      while (std::getline(in, line)) {
-        if (!keep.empty() && std::stod(line.substr(0, line.find(','))) > sim.time() + 1e-12) break;
-        keep.push_back(line);
-      }
-    }
-    out.open(csv, std::ios::trunc);
+    const fs::path tmp = dir / "diagnostics.csv.tmp";
+    out.open(tmp, std::ios::trunc);
+    require(bool(out), "cannot write " + tmp.string() + "; check that the output directory is writable");
     out.precision(12);
-    if (keep.empty()) {
-      out << "t,step,dt,gmres_iterations";
-      for (std::size_t i = 1; i <= ncells; ++i)
-        for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "D", "angle", "volume_error", "area_error"})
-          out << ",cell" << i << "_" << q;
-      if (stresslets)
-        for (std::size_t i = 1; i <= ncells; ++i) out << ",cell" << i << "_Sxx,cell" << i << "_Sxz";
-      if (ncells == 2) out << ",dX,dY,dZ,gap";
-      out << "\n";
-    }
+    if (keep.empty()) out << csv_header(s) << "\n";
     for (const auto& l : keep) out << l << "\n";
+    out.close();
+    fs::rename(tmp, csv);
+    out.open(csv, std::ios::app);
+    out.precision(12);
   }
 
   sh::ShTransform tp(p);
@@ -266,7 +388,8 @@ int run(const Args& args) {
   };
   auto write_checkpoint = [&]() {
     const double wall = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const io::Checkpoint c = io::snapshot(sim, p, comm, wall);
+    io::Checkpoint c = io::snapshot(sim, p, comm, wall);
+    c.definition = definition;
     if (rank != 0) return;
     char name[64];
     std::snprintf(name, sizeof name, "checkpoint-%09d.h5", sim.steps());
@@ -286,7 +409,12 @@ int run(const Args& args) {
     if (rank == 0) surfaces->write(sim.time(), sim.steps(), all);
   };
 
-  if (rank == 0) std::printf("%s", scene::describe(s).c_str());
+  if (rank == 0) {
+    std::printf("%s", scene::describe(s).c_str());
+    for (const auto& n : notes) std::printf("note: %s\n", n.c_str());
+    for (const auto& c : changed) std::printf("note: --from with a changed definition: %s\n", c.c_str());
+    std::fflush(stdout);  // the resolved scene survives an interrupted run whose output is redirected
+  }
   if (!resume) write_row(local_rows(), {}, 0.0);
   if (!resume) write_surfaces();
   setup_stage.reset();
@@ -345,9 +473,16 @@ int run(const Args& args) {
   }
   const std::vector<CellRow> final_rows = local_rows();
   if (rank == 0) {
-    std::ofstream js(dir / "summary.json");
+    // written whole or not at all: its presence marks a finished run
+    std::ofstream js(dir / "summary.json.tmp");
     js.precision(12);
     js << "{\n  \"bics_version\": \"" << bics::version << "\",\n  \"scene\": \"" << json_escape(scene_path) << "\",\n"
+       << (from.empty() ? std::string() : "  \"from\": \"" + json_escape(from) + "\",\n")
+       << (changed.empty() ? std::string() : [&] {
+            std::string a = "  \"allowed_changes\": [";
+            for (std::size_t i = 0; i < changed.size(); ++i) a += (i ? ", \"" : "\"") + json_escape(changed[i]) + "\"";
+            return a + "],\n";
+          }())
        << "  \"resolved\": \"" << json_escape(scene::describe(s)) << "\",\n"
        << "  \"t_end\": " << sim.time() << ",\n  \"steps\": " << sim.steps() << ",\n  \"wall_seconds\": " << wall_total << ",\n"
        << "  \"cells\": [\n";
@@ -360,6 +495,9 @@ int run(const Args& args) {
     const auto t = log::times();
     for (std::size_t i = 0; i < t.size(); ++i) js << (i ? ", " : "") << "\"" << t[i].first << "\": " << t[i].second;
     js << "}\n}\n";
+    js.close();
+    require(bool(js), "cannot write " + (dir / "summary.json.tmp").string() + "; is the disk full?");
+    fs::rename(dir / "summary.json.tmp", dir / "summary.json");
     std::printf("finished: t = %.6g, %d steps, %.1f s; results in %s\n", sim.time(), sim.steps(), wall, out_dir.c_str());
   }
   return 0;

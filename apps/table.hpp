@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bics/util/error.hpp"
+#include "parse.hpp"
 
 namespace bics::app {
 
@@ -59,7 +60,7 @@ inline StudyOptions parse_study_options(const std::vector<std::string>& args, co
         throw Error("--pmax takes a whole number, got '" + args[i] + "'; " + usage);
       }
     } else if (args[i].size() > 1 && args[i][0] == '-' && args[i][1] != '-') {
-      if (i + 1 < args.size() && args[i + 1][0] != '-') ++i;  // a PETSc option and its value
+      i += petsc_option(args, i, "bics accuracy " + study) - 1;
     } else {
       throw Error("bics accuracy " + study + ": unknown argument '" + args[i] + "'; " + usage);
     }

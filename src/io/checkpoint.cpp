@@ -2,7 +2,11 @@
 
 #include <hdf5.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <filesystem>
 
 #include "bics/solver/simulation.hpp"
@@ -12,78 +16,202 @@
 namespace bics::io {
 
 namespace {
-void write_doubles(hid_t file, const char* name, const std::vector<double>& v) {
+// FNV-1a, 64 bits, over the bytes of the datasets in the order written
+struct Checksum {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+  void add(const std::vector<double>& v) { add(v.data(), v.size() * sizeof(double)); }
+  void add(const std::string& s) { add(s.data(), s.size()); }
+  std::string hex() const {
+    char b[20];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+    return b;
+  }
+};
+
+void write_doubles(hid_t file, const char* name, const std::vector<double>& v, Checksum& sum) {
   const hsize_t n = v.size();
   const hid_t space = H5Screate_simple(1, &n, nullptr);
   const hid_t ds = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (ds < 0 || H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    throw Error(std::string("cannot write the checkpoint dataset ") + name);
-  H5Dclose(ds);
+  const bool ok = ds >= 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0;
+  if (ds >= 0) H5Dclose(ds);
   H5Sclose(space);
+  if (!ok) throw Error(std::string("cannot write the checkpoint dataset ") + name + "; is the disk full?");
+  sum.add(v);
 }
-std::vector<double> read_doubles(hid_t file, const char* name, const std::string& path) {
-  const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
-  if (ds < 0) throw Error("the checkpoint " + path + " has no dataset " + name + "; it is not a bics checkpoint");
-  const hid_t space = H5Dget_space(ds);
-  hsize_t n = 0;
-  H5Sget_simple_extent_dims(space, &n, nullptr);
-  std::vector<double> v(n);
-  H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+void write_string_attr(hid_t obj, const char* name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const bool ok = a >= 0 && H5Awrite(a, type, value.c_str()) >= 0;
+  if (a >= 0) H5Aclose(a);
   H5Sclose(space);
-  H5Dclose(ds);
-  return v;
+  H5Tclose(type);
+  if (!ok) throw Error(std::string("cannot write the checkpoint attribute ") + name);
+}
+bool read_string_attr(hid_t obj, const char* name, std::string& out) {
+  if (H5Aexists(obj, name) <= 0) return false;
+  const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+  if (a < 0) return false;
+  const hid_t type = H5Aget_type(a);
+  const std::size_t n = H5Tget_size(type);
+  std::vector<char> buf(n + 2, '\0');
+  const hid_t mem = H5Tcopy(H5T_C_S1);
+  H5Tset_size(mem, n + 1);  // room for the terminator also when the file's string is null-padded
+  const bool ok = H5Aread(a, mem, buf.data()) >= 0;
+  H5Tclose(mem);
+  H5Tclose(type);
+  H5Aclose(a);
+  out.assign(buf.data());
+  return ok;
+}
+
+struct Reader {
+  hid_t f;
+  const std::string& path;
+  Checksum sum;
+  [[noreturn]] void damaged(const std::string& what) const {
+    throw Error("the checkpoint " + path + " is damaged: " + what + "; continue from another checkpoint");
+  }
+  std::vector<double> doubles(const char* name, std::size_t expected = std::size_t(-1)) {
+    const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
+    if (ds < 0) damaged(std::string("it has no dataset ") + name);
+    const hid_t space = H5Dget_space(ds);
+    hsize_t n = 0;
+    const bool one_dim = H5Sget_simple_extent_ndims(space) == 1 && H5Sget_simple_extent_dims(space, &n, nullptr) == 1;
+    std::vector<double> v(one_dim ? n : 0);
+    const bool ok = one_dim && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0;
+    H5Sclose(space);
+    H5Dclose(ds);
+    if (!ok) damaged(std::string("its dataset ") + name + " cannot be read");
+    if (expected != std::size_t(-1) && v.size() != expected)
+      damaged(std::string("its dataset ") + name + " holds " + std::to_string(v.size()) + " values, not " + std::to_string(expected));
+    sum.add(v);
+    return v;
+  }
+};
+
+std::string definition_text(const std::vector<std::pair<std::string, std::string>>& d) {
+  std::string t;
+  for (const auto& [k, v] : d) t += k + " = " + v + "\n";
+  return t;
 }
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   const std::string tmp = path + ".tmp";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw Error("cannot create the checkpoint file " + tmp);
-  const int p = c.shapes.empty() ? 0 : c.shapes[0][0].p;
-  write_doubles(f, "header", {c.time, c.dt, double(c.step), double(c.shapes.size()), double(p)});
-  std::vector<double> coeffs;
-  for (const auto& x : c.shapes)
-    for (const auto& comp : x)
-      for (Eigen::Index j = 0; j < comp.c.size(); ++j) {
-        coeffs.push_back(comp.c[j].real());
-        coeffs.push_back(comp.c[j].imag());
-      }
-  write_doubles(f, "coefficients", coeffs);
-  write_doubles(f, "initial_volumes", c.initial_volumes);
-  write_doubles(f, "initial_areas", c.initial_areas);
-  write_doubles(f, "wall_seconds", {c.wall_seconds});
-  H5Fclose(f);
+  if (f < 0) throw Error("cannot create the checkpoint file " + tmp + "; check that the output directory is writable");
+  try {
+    Checksum sum;
+    const int p = c.shapes.empty() ? 0 : c.shapes[0][0].p;
+    write_doubles(f, "header", {c.time, c.dt, double(c.step), double(c.shapes.size()), double(p)}, sum);
+    std::vector<double> coeffs;
+    for (const auto& x : c.shapes)
+      for (const auto& comp : x)
+        for (Eigen::Index j = 0; j < comp.c.size(); ++j) {
+          coeffs.push_back(comp.c[j].real());
+          coeffs.push_back(comp.c[j].imag());
+        }
+    write_doubles(f, "coefficients", coeffs, sum);
+    write_doubles(f, "initial_volumes", c.initial_volumes, sum);
+    write_doubles(f, "initial_areas", c.initial_areas, sum);
+    write_doubles(f, "wall_seconds", {c.wall_seconds}, sum);
+    const std::string def = definition_text(c.definition);
+    write_string_attr(f, "definition", def);
+    sum.add(def);
+    write_string_attr(f, "format", std::to_string(kCheckpointFormat));
+    write_string_attr(f, "checksum", sum.hex());
+    if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) throw Error("cannot flush the checkpoint file " + tmp);
+  } catch (...) {
+    H5Fclose(f);
+    std::filesystem::remove(tmp);
+    throw;
+  }
+  if (H5Fclose(f) < 0) throw Error("cannot close the checkpoint file " + tmp + "; is the disk full?");
   std::filesystem::rename(tmp, path);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (!std::filesystem::is_regular_file(path)) throw Error("no checkpoint file " + path);
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw Error("the checkpoint " + path + " is damaged: it is not an HDF5 file (truncated or overwritten); continue from another checkpoint");
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw Error("cannot open the checkpoint " + path);
-  Checkpoint c;
-  const std::vector<double> h = read_doubles(f, "header", path);
-  if (h.size() != 5) throw Error("the checkpoint " + path + " has a malformed header");
-  c.time = h[0];
-  c.dt = h[1];
-  c.step = int(h[2]);
-  const int n = int(h[3]), p = int(h[4]);
-  const std::vector<double> coeffs = read_doubles(f, "coefficients", path);
-  if (coeffs.size() != std::size_t(n) * 3 * sh::num_lm(p) * 2) throw Error("the checkpoint " + path + " is truncated");
-  std::size_t k = 0;
-  for (int i = 0; i < n; ++i) {
-    sh::ShVector x{sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
-    for (auto& comp : x)
-      for (Eigen::Index j = 0; j < comp.c.size(); ++j, k += 2) comp.c[j] = {coeffs[k], coeffs[k + 1]};
-    c.shapes.push_back(x);
+  if (f < 0) throw Error("the checkpoint " + path + " is damaged: HDF5 cannot open it; continue from another checkpoint");
+  Reader r{f, path, {}};
+  try {
+    Checkpoint c;
+    std::string format;
+    c.format = read_string_attr(f, "format", format) ? std::atoi(format.c_str()) : 1;
+    if (c.format < 1 || c.format > kCheckpointFormat)
+      throw Error("the checkpoint " + path + " has format " + format + ", newer than this bics reads (" +
+                  std::to_string(kCheckpointFormat) + "); use the bics that wrote it");
+    const std::vector<double> h = r.doubles("header", 5);
+    c.time = h[0];
+    c.dt = h[1];
+    c.step = int(h[2]);
+    const int n = int(h[3]), p = int(h[4]);
+    if (!(n >= 0 && n < 1000000 && p >= 0 && p <= 200 && std::isfinite(c.time) && std::isfinite(c.dt)))
+      r.damaged("its header is malformed");
+    const std::vector<double> coeffs = r.doubles("coefficients", std::size_t(n) * 3 * sh::num_lm(p) * 2);
+    std::size_t k = 0;
+    for (int i = 0; i < n; ++i) {
+      sh::ShVector x{sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
+      for (auto& comp : x)
+        for (Eigen::Index j = 0; j < comp.c.size(); ++j, k += 2) comp.c[j] = {coeffs[k], coeffs[k + 1]};
+      c.shapes.push_back(x);
+    }
+    c.initial_volumes = r.doubles("initial_volumes", std::size_t(n));
+    c.initial_areas = r.doubles("initial_areas", std::size_t(n));
+    if (c.format >= 2 || H5Lexists(f, "wall_seconds", H5P_DEFAULT) > 0) {
+      const std::vector<double> w = r.doubles("wall_seconds", 1);
+      c.wall_seconds = w[0];
+    }
+    if (c.format >= 2) {
+      std::string def, checksum;
+      if (!read_string_attr(f, "definition", def)) r.damaged("it has no run definition");
+      r.sum.add(def);
+      if (!read_string_attr(f, "checksum", checksum)) r.damaged("it has no checksum");
+      if (checksum != r.sum.hex()) r.damaged("its checksum does not match its contents");
+      std::istringstream in(def);
+      for (std::string line; std::getline(in, line);) {
+        const auto eq = line.find(" = ");
+        if (eq == std::string::npos) r.damaged("its run definition is malformed");
+        c.definition.emplace_back(line.substr(0, eq), line.substr(eq + 3));
+      }
+    }
+    H5Fclose(f);
+    return c;
+  } catch (...) {
+    H5Fclose(f);
+    throw;
   }
-  c.initial_volumes = read_doubles(f, "initial_volumes", path);
-  c.initial_areas = read_doubles(f, "initial_areas", path);
-  if (H5Lexists(f, "wall_seconds", H5P_DEFAULT) > 0) {
-    const std::vector<double> w = read_doubles(f, "wall_seconds", path);
-    if (!w.empty()) c.wall_seconds = w[0];
+}
+
+std::vector<std::string> definition_changes(const std::vector<std::pair<std::string, std::string>>& checkpoint,
+                                            const std::vector<std::pair<std::string, std::string>>& scene,
+                                            bool (*skip)(const std::string&)) {
+  std::vector<std::string> out;
+  auto find = [](const auto& d, const std::string& key) -> const std::string* {
+    for (const auto& [k, v] : d)
+      if (k == key) return &v;
+    return nullptr;
+  };
+  for (const auto& [k, v] : checkpoint) {
+    if (skip && skip(k)) continue;
+    const std::string* s = find(scene, k);
+    if (!s) out.push_back(k + ": the checkpoint has " + v + ", the scene has no such key");
+    else if (*s != v) out.push_back(k + ": the checkpoint has " + v + ", the scene " + *s);
   }
-  H5Fclose(f);
-  return c;
+  for (const auto& [k, v] : scene)
+    if (!(skip && skip(k)) && !find(checkpoint, k)) out.push_back(k + ": the scene has " + v + ", the checkpoint none");
+  return out;
 }
 
 std::vector<sh::ShVector> gather_shapes(const std::vector<sh::ShVector>& local, int p, MPI_Comm comm) {
@@ -102,8 +230,15 @@ std::vector<sh::ShVector> gather_shapes(const std::vector<sh::ShVector>& local, 
 }
 
 Checkpoint snapshot(const solver::Simulation& sim, int p, MPI_Comm comm, double wall_seconds) {
-  return {sim.time(), sim.next_dt(), sim.steps(), gather_shapes(sim.shapes(), p, comm),
-          mpi::allgather(sim.initial_volumes(), comm), mpi::allgather(sim.initial_areas(), comm), wall_seconds};
+  Checkpoint c;
+  c.time = sim.time();
+  c.dt = sim.next_dt();
+  c.step = sim.steps();
+  c.shapes = gather_shapes(sim.shapes(), p, comm);
+  c.initial_volumes = mpi::allgather(sim.initial_volumes(), comm);
+  c.initial_areas = mpi::allgather(sim.initial_areas(), comm);
+  c.wall_seconds = wall_seconds;
+  return c;
 }
 
 void restore(solver::Simulation& sim, const Checkpoint& c, int first, int count, double dt, int p) {

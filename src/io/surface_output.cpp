@@ -77,7 +77,11 @@ SurfaceWriter::SurfaceWriter(const std::string& dir, int p, double resume_time, 
   const fs::path h5 = fs::path(dir) / "run.h5";
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (resume_time >= 0 && fs::exists(h5)) {
-    const hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    // changed on a copy renamed into place, as every change of run.h5 (a run killed while HDF5
+    // writes would leave a file it cannot open)
+    const fs::path tmp = fs::path(dir) / "run.h5.tmp";
+    fs::copy_file(h5, tmp, fs::copy_options::overwrite_existing);
+    const hid_t f = H5Fopen(tmp.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     if (f < 0) throw Error("cannot open " + h5.string() + " to continue it; remove it or rerun with --overwrite");
     const hid_t frames = H5Gopen2(f, "frames", H5P_DEFAULT);
     Listing l;
@@ -94,7 +98,8 @@ SurfaceWriter::SurfaceWriter(const std::string& dir, int p, double resume_time, 
       }
       H5Gclose(frames);
     }
-    H5Fclose(f);
+    if (H5Fclose(f) < 0) throw Error("cannot write " + tmp.string() + "; is the disk full?");
+    fs::rename(tmp, h5);
     std::sort(frames_.begin(), frames_.end(), [](const Frame& a, const Frame& b) { return a.time < b.time; });
     write_xmf();
     return;
@@ -109,7 +114,8 @@ SurfaceWriter::SurfaceWriter(const std::string& dir, int p, double resume_time, 
   for (int i = 0; i + 1 < nlat; ++i)
     for (int k = 0; k < nlon; ++k) quads.insert(quads.end(), {id(i, k), id(i + 1, k), id(i + 1, k + 1), id(i, k + 1)});
   for (int k = 0; k < nlon; ++k) quads.insert(quads.end(), {id(nlat - 1, k), south, south, id(nlat - 1, k + 1)});
-  const hid_t f = H5Fcreate(h5.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const fs::path tmp = fs::path(dir) / "run.h5.tmp";
+  const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw Error("cannot create " + h5.string() + "; check that the output directory is writable");
   write_array(f, "topology", H5T_STD_I32LE, H5T_NATIVE_INT, quads, hsize_t(nquads_), 4);
   set_attr(f, "length_unit", length_unit);
@@ -118,14 +124,16 @@ SurfaceWriter::SurfaceWriter(const std::string& dir, int p, double resume_time, 
   set_attr(f, "layout", "frames/<number>/cell_<i>: points (order-p grid rings, then the two poles); topology: quads");
   const hid_t g = H5Gcreate2(f, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   H5Gclose(g);
-  H5Fclose(f);
+  if (H5Fclose(f) < 0) throw Error("cannot write " + tmp.string() + "; is the disk full?");
+  fs::rename(tmp, h5);
   write_xmf();
 }
 
 void SurfaceWriter::write(double time, int step, const std::vector<sh::ShVector>& shapes) {
   const sh::ShTransform tp(p_);
-  const fs::path h5 = fs::path(dir_) / "run.h5";
-  const hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const fs::path h5 = fs::path(dir_) / "run.h5", tmp = fs::path(dir_) / "run.h5.tmp";
+  fs::copy_file(h5, tmp, fs::copy_options::overwrite_existing);
+  const hid_t f = H5Fopen(tmp.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (f < 0) throw Error("cannot open " + h5.string() + " to add a frame");
   char name[32];
   std::snprintf(name, sizeof name, "frames/%06d", step);
@@ -150,7 +158,8 @@ void SurfaceWriter::write(double time, int step, const std::vector<sh::ShVector>
     write_array(g, ("cell_" + std::to_string(c + 1)).c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, pts, hsize_t(npts_), 3);
   }
   H5Gclose(g);
-  H5Fclose(f);
+  if (H5Fclose(f) < 0) throw Error("cannot write " + tmp.string() + "; is the disk full?");
+  fs::rename(tmp, h5);
   frames_.push_back({name + 7, time, int(shapes.size())});
   write_xmf();
 }

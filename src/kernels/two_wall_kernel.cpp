@@ -27,8 +27,8 @@ void require_in_gap(double xt, double xs, double W) {
   if (std::abs(xt) > 0.5 * W || std::abs(xs) >= 0.5 * W)
     throw Error("two-wall kernel: a point lies outside the gap |x| < W/2 = " + std::to_string(0.5 * W) + " (x = " +
                 std::to_string(std::abs(xt) > 0.5 * W ? xt : xs) +
-                "); keep every cell between the walls. In a run this means a cell crossed a wall: the run went "
-                "unstable (lower dt or use the adaptive integrator) or a cell was pushed into a wall");
+                "); keep every cell between the walls. After steps of a run this means that a cell crossed a wall: "
+                "the run went unstable (lower dt or use the adaptive integrator) or a cell was pushed into a wall");
 }
 }  // namespace
 

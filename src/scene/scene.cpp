@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -236,13 +238,19 @@ void validate_geometry(const Scene& s) {
     for (Eigen::Index j = 0; j < sf.position()[0].size(); ++j)
       b.extend(Eigen::Vector3d(sf.position()[0](j), sf.position()[1](j), sf.position()[2](j)));
     boxes.push_back(b);
-    const double lo = b.min().x(), hi = b.max().x();
-    if (s.walls == "one" && lo <= s.wall)
-      throw Error(where(i) + ": the cell crosses the wall at x = " + fmt(s.wall) + " (it reaches x = " + fmt(lo) +
-                  "); move its center to x > " + fmt(s.cells[i].center.x() + s.wall - lo));
-    if (s.walls == "two" && (lo <= -0.5 * s.gap || hi >= 0.5 * s.gap))
-      throw Error(where(i) + ": the cell crosses a wall (it spans x = " + fmt(lo) + " ... " + fmt(hi) + ", walls at +-" +
-                  fmt(0.5 * s.gap) + "); move its center towards x = 0 or widen [domain] gap");
+    // the exact extent across the gap (the grid points alone can miss it)
+    const double c = kMinClearance;
+    if (s.walls != "none") {
+      const double lo = surface::extreme_coordinate(shapes.back(), 0, -1, 2 * p);
+      const double hi = s.walls == "two" ? surface::extreme_coordinate(shapes.back(), 0, 1, 2 * p) : 0.0;
+      if (s.walls == "one" && lo < s.wall + c)
+        throw Error(where(i) + ": the cell reaches x = " + fmt(lo) + ", closer than " + fmt(c) + " R to the wall at x = " +
+                    fmt(s.wall) + " or beyond it; move its center to x >= " + fmt(s.cells[i].center.x() + s.wall + c - lo));
+      if (s.walls == "two" && (lo < -0.5 * s.gap + c || hi > 0.5 * s.gap - c))
+        throw Error(where(i) + ": the cell spans x = " + fmt(lo) + " ... " + fmt(hi) + ", closer than " + fmt(c) +
+                    " R to a wall (walls at +-" + fmt(0.5 * s.gap) +
+                    ") or beyond it; move its center towards x = 0 or widen [domain] gap");
+    }
     if (s.lateral == "periodic" && (b.sizes().y() >= s.box_y || b.sizes().z() >= s.box_z))
       throw Error(where(i) + ": the cell (extent " + fmt(b.sizes().y()) + " x " + fmt(b.sizes().z()) +
                   " in y, z) does not fit in the periodic box " + fmt(s.box_y) + " x " + fmt(s.box_z) + "; enlarge [domain] box");
@@ -257,11 +265,17 @@ void validate_geometry(const Scene& s) {
         shift = {0.0, s.box_y * std::round(d.y() / s.box_y), s.box_z * std::round(d.z() / s.box_z)};
       }
       const Eigen::AlignedBox3d bi(boxes[i].min() - shift, boxes[i].max() - shift);
-      if (i == j || !bi.intersects(boxes[j])) continue;
-      if (surface::min_signed_distance(shapes[i], shapes[j], tr.order(), -shift) < 0)
-        throw Error(where(i) + ": the cell overlaps cell " + std::to_string(j + 1) + " (line " +
-                    std::to_string(s.cells[j].line) + ")" + (shift.squaredNorm() > 0 ? " across the periodic box boundary" : "") +
-                    "; move the centers further apart");
+      if (i == j) continue;
+      // the grid points' box misses the surface's extent (no grid point at the poles) by up to
+      // about 0.1 R: a margin of 0.25 R keeps the prefilter on the safe side
+      const Eigen::AlignedBox3d bj(boxes[j].min().array() - 0.25, boxes[j].max().array() + 0.25);
+      if (!bi.intersects(bj)) continue;
+      const double d = surface::min_signed_distance(shapes[i], shapes[j], tr.order(), -shift);
+      if (d < kMinClearance)
+        throw Error(where(i) + (d < 0 ? ": the cell overlaps cell " : ": the cell comes closer than " + fmt(kMinClearance) +
+                                                                         " R (" + fmt(d) + " R) to cell ") +
+                    std::to_string(j + 1) + " (line " + std::to_string(s.cells[j].line) + ")" +
+                    (shift.squaredNorm() > 0 ? " across the periodic box boundary" : "") + "; move the centers further apart");
     }
 }
 
@@ -535,6 +549,58 @@ std::vector<std::string> active_effects(const Scene& s) {
                 (s.numerics.precondition_every > 0 ? ", per-cell preconditioner)" : ", no preconditioner)"));
   else if (!contrast && !rigid) e.push_back("no linear solve: every velocity is an explicit integral");
   return e;
+}
+
+std::vector<std::pair<std::string, std::string>> definition(const Scene& s) {
+  std::vector<std::pair<std::string, std::string>> d;
+  auto num = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return std::string(b);
+  };
+  auto vec = [&](const Eigen::Vector3d& v) {
+    std::string r = "[";
+    r.append(num(v.x())).append(", ").append(num(v.y())).append(", ").append(num(v.z())).append("]");
+    return r;
+  };
+  d.emplace_back("domain.walls", s.walls);
+  if (s.walls == "one") d.emplace_back("domain.wall", num(s.wall));
+  if (s.walls == "two") d.emplace_back("domain.gap", num(s.gap));
+  d.emplace_back("domain.lateral", s.lateral);
+  if (s.lateral == "periodic") d.emplace_back("domain.box", std::string("[").append(num(s.box_y)).append(", ").append(num(s.box_z)).append("]"));
+  d.emplace_back("flow.shear_rate", num(s.shear_rate));
+  d.emplace_back("cells", std::to_string(s.cells.size()));
+  const Numerics& n = s.numerics;
+  d.emplace_back("numerics.p", std::to_string(n.p));
+  d.emplace_back("numerics.upsample", std::to_string(n.upsample));
+  d.emplace_back("numerics.integrator", n.integrator);
+  if (n.integrator == "adaptive") d.emplace_back("numerics.tolerance", num(n.tolerance));
+  d.emplace_back("numerics.gmres_rtol", num(n.gmres_rtol));
+  d.emplace_back("numerics.near_singular", n.near_singular ? "true" : "false");
+  if (s.walls == "two") {
+    d.emplace_back("numerics.kernel", n.kernel);
+    d.emplace_back("numerics.kernel_tol", num(n.kernel_tol));
+    d.emplace_back("numerics.wall_order", std::to_string(n.wall_order));
+  }
+  if (n.semi_implicit()) d.emplace_back("numerics.precondition_every", std::to_string(n.precondition_every));
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    const CellConfig& c = s.cells[i];
+    const std::string k = "cell" + std::to_string(i + 1) + ".";
+    d.emplace_back(k + "model", c.model);
+    d.emplace_back(k + "reduced_volume", num(c.reduced_volume));
+    if (c.model == "capsule" || c.model == "rbc") {
+      d.emplace_back(k + "law", c.law);
+      d.emplace_back(k + "Ca", num(c.Ca));
+      if (c.law == "skalak") d.emplace_back(k + "C", num(c.C));
+      d.emplace_back(k + "bending", num(c.bending));
+      d.emplace_back(k + "spontaneous_curvature", num(c.spontaneous_curvature));
+    }
+    if (c.model == "drop") d.emplace_back(k + "Ca", num(c.Ca));
+    if (c.model != "rigid") d.emplace_back(k + "viscosity_ratio", num(c.viscosity_ratio));
+    d.emplace_back(k + "center", vec(c.center));
+    d.emplace_back(k + "axis", vec(c.axis));
+  }
+  return d;
 }
 
 std::string describe(const Scene& s) {

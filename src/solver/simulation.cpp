@@ -60,8 +60,14 @@ void Simulation::restore(double t, int steps, double dt, std::vector<sh::ShVecto
                          std::vector<double> A0) {
   require(x.size() == x_.size() && V0.size() == x_.size() && A0.size() == x_.size(),
           "restart: the checkpoint holds " + std::to_string(x.size()) + " cells, the scene " + std::to_string(x_.size()));
-  for (const auto& c : x)
-    require(c[0].p == tp_.order(), "restart: the checkpoint's order p differs from the scene's");
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    require(x[i][0].p == tp_.order(), "restart: the checkpoint's order p differs from the scene's");
+    bool finite = std::isfinite(V0[i]) && std::isfinite(A0[i]);
+    for (const auto& comp : x[i]) finite = finite && comp.c.allFinite();
+    require(finite, "restart: the state to continue from is not finite (cell " + std::to_string(o_.first_cell + int(i) + 1) +
+                        " at t = " + std::to_string(t) + "); it was written by a run that had already gone unstable; " +
+                        "continue from an earlier checkpoint");
+  }
   t_ = t_base_ = t;
   steps_ = steps_base_ = steps;
   dt_ = dt;
@@ -76,7 +82,7 @@ void Simulation::check_conservation() {
     surface::Surface s(tp_, x_[i]);
     double V = s.volume();
     if (!std::isfinite(V) || !std::isfinite(s.area()))
-      throw Error("cell " + std::to_string(i) + " became non-finite at t = " + std::to_string(t_) +
+      throw Error("cell " + std::to_string(o_.first_cell + int(i) + 1) + " became non-finite at t = " + std::to_string(t_) +
                   " (step " + std::to_string(steps_) + "); reduce dt or raise p");
     drift_[i].corrected = false;
     if (o_.volume_correction_above > 0 && std::abs(V / V0_[i] - 1) > o_.volume_correction_above) {

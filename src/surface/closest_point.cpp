@@ -87,6 +87,23 @@ ClosestPoint closest_point(const sh::ShVector& x, const Eigen::Vector3d& t, doub
 
 namespace bics::surface {
 
+namespace {
+// The frame in which a surface's parametrization is regular around the parameters (th, ph): the
+// surface itself, or within 0.6 rad of a pole the surface turned a quarter about y, (th, ph) then
+// changed to that frame's parameters of the same point.
+struct RegularFrame {
+  bool polar;
+  sh::ShVector rotated;
+  RegularFrame(const sh::ShVector& x, double& th, double& ph) : polar(std::sin(th) < std::sin(0.6)) {
+    if (!polar) return;
+    rotated = rotate_for_closest_point(x);
+    const Eigen::Vector3d u(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+    sh::to_spherical(quarter_turn().transpose() * u, th, ph);
+  }
+  const sh::ShVector& surface(const sh::ShVector& x) const { return polar ? rotated : x; }
+};
+}  // namespace
+
 double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q, const Eigen::Vector3d& shift) {
   const sh::ShTransform ta(q), tb(b[0].p);
   const sh::GridVector xa = ta.synthesize(sh::resample(a, q));
@@ -116,13 +133,8 @@ double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q, 
   // refined by a pattern search over a's parameters around that sample, in the frame where a's
   // parametrization is regular there (a itself, or a turned a quarter about y near its poles)
   double th = ta.grid().theta(int(k_best) / ta.grid().nlon()), ph = ta.grid().phi(int(k_best) % ta.grid().nlon());
-  const bool polar = std::sin(th) < std::sin(0.6);
-  const sh::ShVector a_rot = polar ? rotate_for_closest_point(a) : sh::ShVector{};
-  const sh::ShVector& fa = polar ? a_rot : a;
-  if (polar) {
-    const Eigen::Vector3d u(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-    sh::to_spherical(quarter_turn().transpose() * u, th, ph);
-  }
+  const RegularFrame frame(a, th, ph);
+  const sh::ShVector& fa = frame.surface(a);
   double h = pi / (q + 1);  // the sample spacing
   for (int it = 0; it < 200 && h > 1e-8; ++it) {
     double t_next = th, p_next = ph;
@@ -138,6 +150,32 @@ double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q, 
     else h *= 0.3;
   }
   return c_best.distance;
+}
+
+double extreme_coordinate(const sh::ShVector& x, int axis, int sign, int q) {
+  const sh::ShTransform t(q);
+  const sh::GridVector g = t.synthesize(sh::resample(x, q));
+  Eigen::Index k_best = 0;
+  for (Eigen::Index k = 1; k < g[axis].size(); ++k)
+    if (sign * g[axis](k) > sign * g[axis](k_best)) k_best = k;
+  double th = t.grid().theta(int(k_best) / t.grid().nlon()), ph = t.grid().phi(int(k_best) % t.grid().nlon());
+  const RegularFrame frame(x, th, ph);
+  const sh::ShVector& f = frame.surface(x);
+  double best = sign * sh::evaluate(f, th, ph)[axis];
+  double h = pi / (q + 1);
+  for (int it = 0; it < 400 && h > 1e-9; ++it) {
+    double t_next = th, p_next = ph, v_next = best;
+    for (int i = -2; i <= 2; ++i)
+      for (int j = -2; j <= 2; ++j) {
+        if (i == 0 && j == 0) continue;
+        const double t1 = th + 0.5 * i * h, p1 = ph + 0.5 * j * h;
+        const double v = sign * sh::evaluate(f, t1, p1)[axis];
+        if (v > v_next) t_next = t1, p_next = p1, v_next = v;
+      }
+    if (v_next > best) th = t_next, ph = p_next, best = v_next;
+    else h *= 0.5;
+  }
+  return sign * best;
 }
 
 }  // namespace bics::surface

@@ -5,10 +5,10 @@
 # reason and nothing written. --cell-velocities on the same state: the two cells move oppositely
 # (the half turn), unloaded cells follow the shear, and the parts due to each cell's loads add up to
 # the whole (V = V[cells 1] + V[cells 2] - V[none]); options that do not go with it are refused.
-#   probe.sh BICS SOURCE_DIR
+#   probe.sh BICS MPIEXEC SOURCE_DIR
 set -euo pipefail
 bics=$1
-state=$2/data/states/pair-skalak-2.9
+state=$3/data/states/pair-skalak-2.9
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$bics" probe "$state/scene-W2.90.toml" --state "$state/state-W2.90.h5" --at 0,0,0 --line 0,0,4.5:0,0,5.5:3 --radius 0.5 -o "$work/p.csv"

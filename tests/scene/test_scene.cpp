@@ -106,11 +106,22 @@ TEST_CASE("Scene: the semi-implicit integrators and their preconditioner are res
 
 TEST_CASE("Scene: cells crossing a wall and overlapping cells are refused with the fix", "[scene]") {
   CHECK_THROWS_WITH(parse("[domain]\nwalls = \"one\"\nwall = 0.0\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [0.5, 0, 0]\n"),
-                    Contains("crosses the wall") && Contains("move its center to x >"));
+                    Contains("reaches x = -0.5") && Contains("move its center to x >= 1.02"));
   CHECK_NOTHROW(parse("[domain]\nwalls = \"one\"\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [1.2, 0, 0]\n"));
+  // the exact surface, not its grid points: a sphere touching the wall, and at odd p one 0.005 R
+  // into it (its grid points, none at the pole, all lie outside), are refused; 0.03 R away it is valid
+  const std::string wall = "[domain]\nwalls = \"one\"\nwall = 0.0\n[numerics]\np = 5\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [";
+  CHECK_THROWS_WITH(parse(wall + "1.0, 0, 0]\n"), Contains("closer than 0.02 R to the wall"));
+  CHECK_THROWS_WITH(parse(wall + "0.995, 0, 0]\n"), Contains("reaches x = -0.005"));
+  CHECK_NOTHROW(parse(wall + "1.03, 0, 0]\n"));
+  const std::string gap = "[domain]\nwalls = \"two\"\ngap = 3.0\n[numerics]\np = 5\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [";
+  CHECK_THROWS_WITH(parse(gap + "0.495, 0, 0]\n"), Contains("spans x = -0.505 ... 1.495") && Contains("closer than 0.02 R to a wall"));
+  CHECK_NOTHROW(parse(gap + "0.47, 0, 0]\n"));
   const std::string two = "[[cell]]\nmodel = \"capsule\"\nCa = 0.1\ncenter = [0, 0, 0]\n"
                           "[[cell]]\nmodel = \"capsule\"\nCa = 0.1\ncenter = [0, 0, ";
   CHECK_THROWS_WITH(parse(two + "1.5]\n"), Contains("overlaps cell 2") && Contains("further apart"));
+  // closer than the minimum clearance without overlapping: the capsules' tips are 2 x 1.19904 apart
+  CHECK_THROWS_WITH(parse(two + "2.41]\n"), Contains("comes closer than 0.02 R") && Contains("to cell 2"));
   const scene::Scene ok = parse(two + "2.8]\n");  // the prolate capsules' axes lie along z: 2 x 1.21 < 2.8
   const auto e = scene::active_effects(ok);
   CHECK(std::find(e.begin(), e.end(), "cell-cell interactions (2 cells)") != e.end());

@@ -67,3 +67,23 @@ TEST_CASE("Gap between two surfaces: exact for spheres, overlaps negative, a cap
   CHECK(g1 > 0);
   CHECK(g1 == Approx(g2).margin(1e-8));
 }
+
+TEST_CASE("The extreme coordinate of a surface is exact, also where no grid point lies", "[surface]") {
+  // a sphere of radius 1 at (0.3, -0.2, 0.1): its extremes along x are at the poles of a turned
+  // frame; at odd p the grid has no point on the equator's extremes either
+  for (int p : {5, 8}) {
+    const sh::ShVector s = surface::shapes::sphere(p, 1.0, Eigen::Vector3d(0.3, -0.2, 0.1));
+    CHECK(std::abs(surface::extreme_coordinate(s, 0, -1, p) - (0.3 - 1.0)) < 1e-12);
+    CHECK(std::abs(surface::extreme_coordinate(s, 0, 1, p) - (0.3 + 1.0)) < 1e-12);
+    CHECK(std::abs(surface::extreme_coordinate(s, 2, 1, p) - (0.1 + 1.0)) < 1e-12);  // at a pole of the grid
+  }
+  // an ellipsoid with semi-axes 1.3, 0.9, 0.7 turned by 30 degrees about z: the extent along x is
+  // sqrt(a^2 cos^2 + b^2 sin^2)
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  Eigen::Matrix3d R;
+  R << c, -s, 0, s, c, 0, 0, 0, 1;
+  const sh::ShVector e = surface::shapes::transformed(surface::shapes::ellipsoid(7, 1.3, 0.9, 0.7), R, Eigen::Vector3d::Zero());
+  const double want = std::sqrt(1.3 * 1.3 * c * c + 0.9 * 0.9 * s * s);
+  CHECK(std::abs(surface::extreme_coordinate(e, 0, 1, 7) - want) < 1e-10);
+  CHECK(std::abs(surface::extreme_coordinate(e, 0, -1, 7) + want) < 1e-10);
+}

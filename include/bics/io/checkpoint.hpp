@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bics/sh/coeffs.hpp"
@@ -15,17 +16,33 @@ class Simulation;
 
 namespace bics::io {
 
+/// Format 2 (written now) adds the run's definition and a checksum; format 1 files (no "format"
+/// attribute) are still read, without either.
+constexpr int kCheckpointFormat = 2;
+
 struct Checkpoint {
   double time = 0, dt = 0;
   int step = 0;
   std::vector<sh::ShVector> shapes;
   std::vector<double> initial_volumes, initial_areas;
   double wall_seconds = 0;  // the run's wall time up to here (0 in checkpoints written before it was kept)
+  /// What defines the run (scene::definition): compared on --resume and --from. Empty in format 1.
+  std::vector<std::pair<std::string, std::string>> definition;
+  int format = kCheckpointFormat;  // as read (1: an earlier bics's file)
 };
 
-/// Writes atomically (a temporary file renamed into place).
+/// Writes atomically (a temporary file, flushed, then renamed into place): a run killed at any
+/// moment leaves either the old file or the whole new one.
 void write_checkpoint(const std::string& path, const Checkpoint& c);
+/// Reads and verifies (format version, every dataset present with its size, the checksum, finite
+/// values); a damaged file is a bics::Error that names the file and what is wrong with it.
 Checkpoint read_checkpoint(const std::string& path);
+
+/// The definitions' differences as messages "key: the checkpoint has A, the scene B" (keys only
+/// in one of them too), skipping keys for which skip(key) is true.
+std::vector<std::string> definition_changes(const std::vector<std::pair<std::string, std::string>>& checkpoint,
+                                            const std::vector<std::pair<std::string, std::string>>& scene,
+                                            bool (*skip)(const std::string&) = nullptr);
 
 /// Every rank's cells (SH coefficients of order p), in rank order, gathered on every rank.
 std::vector<sh::ShVector> gather_shapes(const std::vector<sh::ShVector>& local, int p, MPI_Comm comm);

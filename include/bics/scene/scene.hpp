@@ -74,6 +74,11 @@ struct Scene {
   Output output;
 };
 
+/// The smallest clearance (in R) a scene may give a cell from a wall and from another cell, measured
+/// on the exact surfaces: closer, the near-singular quadrature would need a finer grid than the
+/// scene's to resolve the thin film.
+constexpr double kMinClearance = 0.02;
+
 /// Parses and validates a scene file. Throws bics::Error("FILE:LINE: key: problem; fix") on the
 /// first problem found. Writes nothing.
 Scene load_scene(const std::string& path);
@@ -82,6 +87,14 @@ Scene parse_scene(const std::string& text, const std::string& name);
 
 /// Resolved parameters, dimensionless groups and active effects, as `bics check` prints them.
 std::string describe(const Scene& s);
+
+/// What defines a run, as (key, value) pairs with values at full precision: the domain, the flow,
+/// the order p and the numerics that shape the solution, and each cell's parameters ("cell2.Ca").
+/// A checkpoint stores it; `bics run --resume` refuses any difference from the scene, and
+/// `--from` any difference in the domain and the cells' parameters (their centers and axes aside)
+/// unless allowed. Keys that may change on resume are not in it: numerics.t_end, numerics.dt,
+/// numerics.volume_correction, numerics.kernel_cache and the whole [output] table.
+std::vector<std::pair<std::string, std::string>> definition(const Scene& s);
 
 /// The initial (stress-free reference) shape of a cell at order p: its model's reference shape,
 /// symmetry axis turned to `axis`, centroid at `center`.

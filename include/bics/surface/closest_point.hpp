@@ -28,6 +28,12 @@ ClosestPoint closest_point(const sh::ShVector& x, const Eigen::Vector3d& t, doub
 double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q,
                            const Eigen::Vector3d& shift = Eigen::Vector3d::Zero());
 
+/// The largest value of the coordinate `axis` (0, 1, 2) over the surface x, or with sign -1 minus
+/// the smallest: sampled on the grid of order q, the best sample refined by a pattern search over
+/// the parameters (in the quarter-turned frame near the poles) to about 1e-12. The exact extent
+/// of a cell across the gap, where the grid points alone can miss the extreme by O(1/q^2).
+double extreme_coordinate(const sh::ShVector& x, int axis, int sign, int q);
+
 /// The coefficients of x(Ry(pi/2) y) used by closest_point near the poles.
 sh::ShVector rotate_for_closest_point(const sh::ShVector& x);
 
