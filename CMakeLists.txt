@@ -60,7 +60,7 @@ add_library(bics_core
   src/surface/closest_point.cpp
   src/membrane/laws.cpp
   src/membrane/membrane.cpp
-  src/membrane/seed.cpp
+  src/membrane/shen2018.cpp
   src/kernels/free_space.cpp
   src/kernels/blake.cpp
   src/kernels/wall_scalars.cpp

@@ -4,7 +4,7 @@
 // translating along the mid-plane between two walls, a/l = 0.1 ... 0.5 (l = W/2), drag ratio
 // F/(6 pi mu a U) from the boundary-integral solver (fast kernel at tolerance 1e-8, p = 4 ... pmax)
 // against the expansion exact through (a/l)^5 (kernels::midplane_drag_expansion on the exact
-// kernel), and Faxen's series (oracles.md) against the same expansion. error: relative difference
+// kernel), and Faxen's series (docs/theory.md section 10) against the same expansion. error: relative difference
 // from the expansion; seconds: one solve (solver rows) or one expansion (exact kernel).
 #include <chrono>
 #include <cmath>

@@ -67,7 +67,7 @@ const CommandHelp helps[] = {
      "  --dx0 D           initial half offset normal to the walls, in R (default 0.05)\n"
      "  --ca CA           capillary number in G_s units (default 0.15)\n"
      "  --law L           membrane law: neo-hookean (default) or skalak\n"
-     "  --c C             Skalak's area dilation K_alpha/G_s (default 200, the seed's)\n"
+     "  --c C             Skalak's area dilation K_alpha/G_s (default 200, the paper's)\n"
      "  --bending KB      reduced bending modulus (default 0 for capsules, 2.4e-3 for RBCs)\n"
      "  --p P             spherical-harmonic order (default 6; rbc needs at least 6)\n"
      "  --wall-order Q    order of the target grid for the wall kernel's smooth part, 2 ... P\n"

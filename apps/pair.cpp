@@ -94,7 +94,7 @@ int pair(const Args& args) {
   std::string rule = "range";
   double gmres_rtol = 1e-10;
   bool ca_given = false, rtol_given = false;
-  double C = -1.0;  // Skalak's area dilation; < 0: the seed's 200
+  double C = -1.0;  // Skalak's area dilation; < 0: the paper's 200
   int p = 6, wall_order = 0, precondition_every = 0;  // 0: p; 0: the scene's default
   long max_steps = -1;  // --max-steps: stop after that many steps, with the gap's state saved
   double volume_correction = 0.0;  // --volume-correction: the scene's volume_correction (0: none)
@@ -146,7 +146,7 @@ int pair(const Args& args) {
   require(!semi_implicit || model != "rigid", "rigid spheres have no membrane to step implicitly; use --integrator rk4 or heun");
   require(law == "neo-hookean" || law == "skalak", "--law must be neo-hookean or skalak (got '" + law + "')");
   require(C < 0 || law == "skalak", "--c is Skalak's area dilation; add --law skalak or remove it");
-  if (law == "skalak" && C < 0) C = 200.0;  // the seed's C = kappa_alpha/kappa_s
+  if (law == "skalak" && C < 0) C = 200.0;  // the paper's C = kappa_alpha/kappa_s
   require(wall_order == 0 || (wall_order >= 2 && wall_order <= p),
           "--wall-order must lie in [2, p] (p = " + std::to_string(p) + "); leave it out for p");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Wall-induced migration between two walls (W = 3R): lateral velocity versus position.
 
-Runs one capsule (reduced volume 0.98, neo-Hookean at the seed's Ca = 0.15 in G_s units; and the
-same capsule with the seed's Skalak membrane, C = 200, in semi-implicit ROS2 steps) started at
+Runs one capsule (reduced volume 0.98, neo-Hookean at the paper's Ca = 0.15 in G_s units; and the
+same capsule with the paper's Skalak membrane, C = 200, in semi-implicit ROS2 steps) started at
 x0 = 0.1 ... 0.5 and one rigid sphere at x0 = 0.1 ... 0.4 from the mid-plane (p = 6, upsample 2), with bics, and writes
 OUT/migration.csv (model, x0, x_mean, v_lateral, volume_error, wall_seconds) and a plot
 OUT/migration.png. The lateral velocity is the slope of the centroid's x(t) after the first strain

@@ -2,7 +2,7 @@
 """The pair distance that one cell's own flow predicts: where the wall-normal velocity it induces
 on the mid-plane, at the place of a second cell, vanishes.
 
-The seed's pair theory puts the stationary pair where the velocity normal to the walls that one
+The paper's pair theory puts the stationary pair where the velocity normal to the walls that one
 cell induces at the other vanishes, with the first cell a point stresslet (scripts/stresslet_zeros.py).
 This script takes the first cell as it is: bics probe evaluates the flow of a real tank-treading cell
 (no second cell in the fluid) along the flow direction on the mid-plane, and the zero of its

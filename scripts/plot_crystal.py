@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Pattern of a many-cell run in a periodic box (the seed's Fig. 4 set-up): reads DIR/diagnostics.csv
+"""Pattern of a many-cell run in a periodic box (the paper's Fig. 4 set-up): reads DIR/diagnostics.csv
 and DIR/summary.json of `bics run`, writes DIR/crystal.png (the final positions in the (z, y) plane,
 3 x 3 boxes; the nearest-neighbour distances and heights over time; and, every WINDOW/2 strain
 units, the mirror mismatch and how far the relative positions moved over the WINDOW before, which

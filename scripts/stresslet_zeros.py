@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Where the wall-normal flow of a point stresslet on the mid-plane vanishes along the flow.
 
-The seed's pair theory (blood-crystal-paper.tex, supplement) puts the stationary pair where the
+The paper's pair theory (Shen et al. 2018, supplement; docs/theory.md section 9) puts the stationary pair where the
 velocity normal to the walls that one cell induces at the other, u_X, vanishes. A cell on the
 mid-plane is a stresslet S_XZ (the components S_XX, S_ZZ, S_YY give no u_X on the mid-plane by the
 mirror symmetry about it; the Hele-Shaw far field has no u_X at all), so u_X(Z) on the mid-plane is

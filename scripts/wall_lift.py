@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Lift of a capsule far from one wall against V = -9 S_xx/(64 pi mu h^2) (oracles.md).
+"""Lift of a capsule far from one wall against V = -9 S_xx/(64 pi mu h^2) (docs/theory.md section 7).
 
 The stresslet S_xx comes from the same capsule (nu = 0.98, neo-Hookean, Ca = 0.15) in unbounded
 shear, as bics measures it (diagnostics.csv, cell1_Sxx, averaged over t = 2 ... 4); the lift is the

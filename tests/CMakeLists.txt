@@ -40,13 +40,16 @@ set(BICS_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP
 
 # Every test case at np = 1, one ctest entry each; a name that matches no test case fails
 # (--warn NoTests) instead of passing without running anything.
-# Labels: unit (the quick tier, `ctest -L unit`), hard ([hard]: stiff and ill-conditioned cases),
-# validation ([validation]: against published values), cli (the command line), parallel (np = 2).
-catch_discover_tests(bics_tests TEST_SPEC "~[hard]~[validation]" EXTRA_ARGS --warn NoTests
+# Labels: unit (the quick tier, `ctest -L unit`), slow ([slow]: unit tests of more than a few
+# seconds), hard ([hard]: stiff and ill-conditioned cases), validation ([validation]: against
+# published values), cli (the command line), parallel (np = 2).
+catch_discover_tests(bics_tests TEST_SPEC "~[hard]~[validation]~[slow]" EXTRA_ARGS --warn NoTests
                      PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" LABELS unit)
+catch_discover_tests(bics_tests TEST_SPEC "[slow]~[hard]~[validation]" EXTRA_ARGS --warn NoTests
+                     PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" LABELS slow)
 catch_discover_tests(bics_tests TEST_SPEC "[hard]" EXTRA_ARGS --warn NoTests
                      PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" LABELS hard)
-catch_discover_tests(bics_tests TEST_SPEC "[validation]" EXTRA_ARGS --warn NoTests
+catch_discover_tests(bics_tests TEST_SPEC "[validation]~[hard]" EXTRA_ARGS --warn NoTests
                      PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" LABELS validation)
 
 # Tests tagged [parallel] again at np = 2: they must give the same numbers.

@@ -11,7 +11,7 @@
 #include <random>
 #include <sstream>
 
-#include "bics/membrane/seed.hpp"
+#include "bics/membrane/shen2018.hpp"
 #include "bics/sh/transform.hpp"
 #include "bics/surface/closest_point.hpp"
 #include "bics/surface/shapes.hpp"
@@ -57,7 +57,9 @@ class Reader {
       for (const auto& a : allowed)
         if (edit_distance(key, a) < bd) bd = edit_distance(key, a), best = a;
       std::string msg = "unknown key '" + key + "'";
-      if (bd <= 3) msg += "; did you mean '" + best + "'?";
+      if (key == "Ca_seed" && std::find(allowed.begin(), allowed.end(), "Ca_shen2018") != allowed.end())
+        msg += "; it is now called Ca_shen2018 (the capillary number of Shen et al. 2018): rename it";
+      else if (bd <= 3) msg += "; did you mean '" + best + "'?";
       else {
         msg += "; the keys of " + section_ + " are:";
         for (const auto& a : allowed) msg += " " + a;
@@ -385,7 +387,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     if (!ct) throw Error(name + ":" + std::to_string(node.source().begin.line) + ": cell: write cells as [[cell]] tables");
     const int line = int(ct->source().begin.line);
     const Reader c(*ct, name, "[[cell]]",
-                   {"model", "reduced_volume", "law", "Ca", "C", "Ca_seed", "kappa_alpha_over_kappa_s", "bending",
+                   {"model", "reduced_volume", "law", "Ca", "C", "Ca_shen2018", "kappa_alpha_over_kappa_s", "bending",
                     "spontaneous_curvature", "viscosity_ratio", "center", "axis", "shear_modulus", "bending_modulus",
                     "surface_tension"},
                    line);
@@ -400,7 +402,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     // mu gamma_dot R in N/m for the physical system
     const double stress_scale = physical ? s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s * s.units.radius_um * 1e-6 : 0.0;
     if (physical) {
-      for (const char* k : {"Ca", "Ca_seed", "bending"})
+      for (const char* k : {"Ca", "Ca_shen2018", "bending"})
         if (c.has(k))
           c.fail(k, std::string("in physical units give the moduli instead: shear_modulus (uN/m), bending_modulus (J)") +
                         (cc.model == "drop" ? ", surface_tension (uN/m)" : ""));
@@ -416,7 +418,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       cc.Ca = stress_scale / Gs;
       cc.C = c.number("C", cc.law == "skalak" ? 1.0 : 0.0, -0.5, 1e6, true);
       if (cc.law == "neo-hookean" && c.has("C")) c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
-      if (c.has("kappa_alpha_over_kappa_s")) c.fail("kappa_alpha_over_kappa_s", "use it with Ca_seed; with a shear modulus, set C");
+      if (c.has("kappa_alpha_over_kappa_s")) c.fail("kappa_alpha_over_kappa_s", "use it with Ca_shen2018; with a shear modulus, set C");
       const double R = s.units.radius_um * 1e-6;
       cc.bending = c.number("bending_modulus", 0.0, 0.0, 1e-9) / (Gs * R * R);
       cc.spontaneous_curvature = c.number("spontaneous_curvature", 0.0, -1e3, 1e3);
@@ -428,19 +430,19 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     }
     if (!physical && elastic) {
       cc.law = c.choice("law", "skalak", {"skalak", "neo-hookean"});
-      if (c.has("Ca_seed")) {
-        if (c.has("Ca")) c.fail("Ca_seed", "give either Ca (with G_s) or Ca_seed (the paper's, with kappa_s), not both");
-        cc.from_seed = true;
-        cc.Ca_seed = c.number("Ca_seed", 0.05, 0.0, 1e3, true);
+      if (c.has("Ca_shen2018")) {
+        if (c.has("Ca")) c.fail("Ca_shen2018", "give either Ca (with G_s) or Ca_shen2018 (the paper's, with kappa_s), not both");
+        cc.from_paper = true;
+        cc.Ca_shen2018 = c.number("Ca_shen2018", 0.05, 0.0, 1e3, true);
         cc.kappa_ratio = c.number("kappa_alpha_over_kappa_s", 200.0, 0.0, 1e6, true);
-        if (c.has("C")) c.fail("C", "with Ca_seed the area-dilation ratio is kappa_alpha_over_kappa_s; remove C");
-        const membrane::SkalakModuli m = membrane::from_seed({1.0, cc.kappa_ratio, 0.0});
-        cc.Ca = membrane::capillary_from_seed(cc.Ca_seed);
+        if (c.has("C")) c.fail("C", "with Ca_shen2018 the area-dilation ratio is kappa_alpha_over_kappa_s; remove C");
+        const membrane::SkalakModuli m = membrane::from_shen2018({1.0, cc.kappa_ratio, 0.0});
+        cc.Ca = membrane::capillary_from_shen2018(cc.Ca_shen2018);
         cc.C = m.C;
       } else {
-        if (!c.has("Ca")) c.fail("Ca", "an elastic cell needs its capillary number Ca = mu gamma_dot R/G_s (or Ca_seed)");
+        if (!c.has("Ca")) c.fail("Ca", "an elastic cell needs its capillary number Ca = mu gamma_dot R/G_s (or Ca_shen2018)");
         cc.Ca = c.number("Ca", 0.1, 0.0, 1e3, true);
-        if (c.has("kappa_alpha_over_kappa_s")) c.fail("kappa_alpha_over_kappa_s", "use it with Ca_seed; with Ca, set C");
+        if (c.has("kappa_alpha_over_kappa_s")) c.fail("kappa_alpha_over_kappa_s", "use it with Ca_shen2018; with Ca, set C");
         cc.C = c.number("C", cc.law == "skalak" ? 1.0 : 0.0, -0.5, 1e6, true);
         if (cc.law == "neo-hookean" && c.has("C")) c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
       }
@@ -448,7 +450,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       cc.spontaneous_curvature = c.number("spontaneous_curvature", 0.0, -1e3, 1e3);
     }
     if (!elastic) {
-      for (const char* k : {"law", "C", "Ca_seed", "kappa_alpha_over_kappa_s", "bending", "spontaneous_curvature",
+      for (const char* k : {"law", "C", "Ca_shen2018", "kappa_alpha_over_kappa_s", "bending", "spontaneous_curvature",
                             "shear_modulus", "bending_modulus"})
         if (c.has(k)) c.fail(k, "does not apply to a " + cc.model + " (only to capsules and RBCs)");
       if (cc.model == "drop" && !physical) {
@@ -649,7 +651,7 @@ std::string describe(const Scene& s) {
     if (c.model == "drop") o << ", Ca = " << c.Ca;
     if (c.model != "rigid") o << ", lambda = " << c.viscosity_ratio;
     o << "\n";
-    if (c.from_seed) o << membrane::describe_seed_conversion({1.0, c.kappa_ratio, 0.0}, c.Ca_seed);
+    if (c.from_paper) o << membrane::describe_shen2018_conversion({1.0, c.kappa_ratio, 0.0}, c.Ca_shen2018);
   }
   if (s.walls == "one") {
     double hmin = 1e300;

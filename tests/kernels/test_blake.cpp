@@ -1,4 +1,4 @@
-// Blake's one-wall Green's function against exact properties (oracles.md "One wall", "Exact identities").
+// Blake's one-wall Green's function against exact properties (docs/theory.md section 10).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>

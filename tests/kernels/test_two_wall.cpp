@@ -1,5 +1,5 @@
 // The two-wall (Liron-Mochon) Green's function against exact properties and published values
-// (oracles.md "Two walls", "One wall", "Exact identities").
+// (docs/theory.md section 10).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -108,7 +108,7 @@ TEST_CASE("Two walls: divergence-free, Stokes equations, and the stress kernel's
 TEST_CASE("Two walls: Hele-Shaw far field and the exp(-4.21239 rho/W) decay of the normal component", "[kernels][walls]") {
   const double W = 2.0;
   const TwoWallKernel G(W);
-  // far field for forces along the walls (oracles.md): 12 x'(W-x') x0'(W-x0')/W^3 (2 rr/rho^2 - I)/rho^2
+  // far field for forces along the walls (docs/theory.md section 10): 12 x'(W-x') x0'(W-x0')/W^3 (2 rr/rho^2 - I)/rho^2
   const Eigen::Vector3d y(-0.3, 0.0, 0.0), x(0.45, 10.0 * W * std::cos(0.7), 10.0 * W * std::sin(0.7));
   const Eigen::Vector2d rho(x[1] - y[1], x[2] - y[2]);
   const double r = rho.norm(), c = 12.0 * (x[0] + 1) * (W - x[0] - 1) * (y[0] + 1) * (W - y[0] - 1) / std::pow(W, 3);
@@ -178,9 +178,9 @@ TEST_CASE("Two walls: the wall images summed in scalar form equal Blake's tensor
   CHECK(d < 1e-13);
 }
 
-TEST_CASE("Two walls: Faxen's first-order coefficients from the mid-plane regular part", "[kernels][walls]") {
+TEST_CASE("Two walls: Faxen's first-order coefficients from the mid-plane regular part", "[kernels][walls][slow]") {
   // c = -(3/4) l G'_aa at the mid-plane, l = W/2: 1.004 along the walls, 1.452 normal to them
-  // (physics.md section 5); Blake's one-wall analogue gives 9/16 and 9/8.
+  // (docs/theory.md section 5); Blake's one-wall analogue gives 9/16 and 9/8.
   const double W = 2.0, l = 1.0;
   const TwoWallKernel G(W);
   const Eigen::Matrix3d R = G.tensor(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), true);
@@ -191,7 +191,7 @@ TEST_CASE("Two walls: Faxen's first-order coefficients from the mid-plane regula
   CHECK(std::abs(R(0, 1)) + std::abs(R(1, 2)) + std::abs(R(0, 2)) < 1e-13);
 }
 
-TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-wall pairs", "[kernels][walls]") {
+TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-wall pairs", "[kernels][walls][slow]") {
   const double W = 3.0, tol = 1e-6;
   const TwoWallKernel exact(W), fast = fast_kernel(W, tol);
   std::mt19937 gen(11);
@@ -212,7 +212,7 @@ TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-
   CHECK(et <= tol);
 }
 
-TEST_CASE("Two walls: the tabulated kernel at 1e-8 near both walls and with the reduced far stencils", "[kernels][walls]") {
+TEST_CASE("Two walls: the tabulated kernel at 1e-8 near both walls and with the reduced far stencils", "[kernels][walls][slow]") {
   // Near both walls G is small (it vanishes on each) while its parts S, the two Blake images and
   // the remainder are not; the table keeps the relative accuracy there because what it holds
   // vanishes on the walls too. Far out (rho >= rho_stencil6, rho_stencil4) it is read with smaller
@@ -376,7 +376,7 @@ TEST_CASE("Two walls in a periodic box: the tabulated lattice sum and the image 
   CHECK(e < 1e-6);
 }
 
-TEST_CASE("Two walls in a periodic box: the stress kernel is the derivative of G, divergence-free, periodic", "[kernels][walls]") {
+TEST_CASE("Two walls in a periodic box: the stress kernel is the derivative of G, divergence-free, periodic", "[kernels][walls][slow]") {
   const double W = 3.0, Ly = 9.0, Lz = 16.0;
   kernels::TwoWallTable::Options o;
   o.tol = 1e-8;

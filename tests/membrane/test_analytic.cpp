@@ -1,11 +1,11 @@
-// Membrane laws against closed-form cases (physics.md section 4, oracles.md).
+// Membrane laws against closed-form cases (docs/theory.md section 4, docs/theory.md section 10).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <random>
 
 #include "bics/membrane/membrane.hpp"
-#include "bics/membrane/seed.hpp"
+#include "bics/membrane/shen2018.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 #include "membrane/support.hpp"
@@ -146,9 +146,9 @@ TEST_CASE("Laws combine by addition, and a law that is not configured is not eva
   CHECK(none.energy(x) == 0.0);
 }
 
-TEST_CASE("Seed parameters map onto Skalak explicitly: G_s = kappa_s/3, C = kappa_alpha/kappa_s", "[membrane]") {
-  const SeedMembrane seed{2.4, 200.0, 0.0};
-  const SkalakModuli m = from_seed(seed);
+TEST_CASE("The paper's parameters map onto Skalak explicitly: G_s = kappa_s/3, C = kappa_alpha/kappa_s", "[membrane]") {
+  const Shen2018Membrane paper{2.4, 200.0, 0.0};
+  const SkalakModuli m = from_shen2018(paper);
   CHECK(m.Gs == Approx(0.8));
   CHECK(m.C == 200.0);
   const SkalakLaw law(m.Gs, m.C);
@@ -156,12 +156,12 @@ TEST_CASE("Seed parameters map onto Skalak explicitly: G_s = kappa_s/3, C = kapp
   std::uniform_real_distribution<double> U(-0.3, 0.5);
   for (int k = 0; k < 20; ++k) {
     const double I1 = U(gen), I2 = U(gen);
-    const double krueger = seed.kappa_s * (I1 * I1 + 2 * I1 - 2 * I2) / 12 +
-                           seed.kappa_alpha_over_kappa_s * seed.kappa_s * I2 * I2 / 12;
+    const double krueger = paper.kappa_s * (I1 * I1 + 2 * I1 - 2 * I2) / 12 +
+                           paper.kappa_alpha_over_kappa_s * paper.kappa_s * I2 * I2 / 12;
     CHECK(law.W(I1, I2) == Approx(krueger).epsilon(1e-14));
   }
-  CHECK(capillary_from_seed(0.05) == Approx(0.15));
-  const std::string text = describe_seed_conversion(seed, 0.05);
+  CHECK(capillary_from_shen2018(0.05) == Approx(0.15));
+  const std::string text = describe_shen2018_conversion(paper, 0.05);
   CHECK_THAT(text, Catch::Contains("G_s = kappa_s/3 = 0.8") && Catch::Contains("C = kappa_alpha/kappa_s = 200") &&
                        Catch::Contains("Ca = mu gamma_dot R/G_s = 0.15"));
 }

@@ -1,5 +1,5 @@
 // Variational consistency of every law: dE[x; v] = -int f . v dA, the mismatch decaying
-// spectrally in p (physics.md section 4). Shapes: capsule (nu = 0.98) and RBC (nu = 0.64) under
+// spectrally in p (docs/theory.md section 4). Shapes: capsule (nu = 0.98) and RBC (nu = 0.64) under
 // a smooth deformation, v a random smooth direction; load evaluated at q = 2p. Measured at the
 // last p (docs/membrane.md): capsule ~1e-11 (the difference-quotient floor) from p = 16 on;
 // RBC elastic 2.5e-9 (Skalak) to 1.4e-8 (neo-Hookean) at p = 32, bending and tension ~1e-10 at 24.

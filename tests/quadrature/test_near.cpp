@@ -1,6 +1,6 @@
 // Near-singular evaluation against exact exterior fields: the Stokes flow past a translating
 // sphere (the single layer of a uniform traction) and the vanishing exterior double layer of a
-// rigid-body motion (oracles.md, "Exact identities").
+// rigid-body motion (docs/theory.md section 10).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>

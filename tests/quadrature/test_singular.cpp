@@ -1,4 +1,4 @@
-// On-surface layer potentials against exact sphere identities (oracles.md "Exact identities")
+// On-surface layer potentials against exact sphere identities (docs/theory.md section 10)
 // and their spectral convergence on non-spherical shapes.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -69,7 +69,7 @@ TEST_CASE("Double layer of a rigid-body motion on a surface is minus half of it"
   }
 }
 
-TEST_CASE("On-surface quadrature converges spectrally on an ellipsoid and an RBC", "[quadrature]") {
+TEST_CASE("On-surface quadrature converges spectrally on an ellipsoid and an RBC", "[quadrature][slow]") {
   // Smooth density; the velocity, analyzed on each grid, is compared at fixed points with a finer
   // reference. Rotated grid: q = p for the ellipsoid; q = 2p for the RBC, whose rim needs the finer
   // rotated grid (measured with q = p at p = 24: 2e-5 single, 7e-4 double layer).

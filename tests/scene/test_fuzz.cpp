@@ -69,7 +69,7 @@ std::string mutate(const std::string& text, std::mt19937_64& gen) {
 }
 }  // namespace
 
-TEST_CASE("Scene fuzzer: every mutation of a shipped scene is valid or one clear error", "[scene]") {
+TEST_CASE("Scene fuzzer: every mutation of a shipped scene is valid or one clear error", "[scene][slow]") {
   std::vector<std::pair<std::string, std::string>> scenes;
   for (const auto& e : std::filesystem::directory_iterator(BICS_SOURCE_DIR "/data/scenes")) {
     if (e.path().extension() != ".toml") continue;

@@ -36,7 +36,7 @@ TEST_CASE("Scene: the paper's parameters are converted explicitly and printed", 
   const scene::Scene s = parse(R"(
 [[cell]]
 model = "capsule"
-Ca_seed = 0.05
+Ca_shen2018 = 0.05
 kappa_alpha_over_kappa_s = 200
 )");
   CHECK(s.cells[0].Ca == Approx(0.15));
@@ -60,7 +60,7 @@ TEST_CASE("Scene: wrong types and out-of-range values name the key and the allow
   CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"euler\"\n" + capsule), Contains("\"rk4\""));
   CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\n"), Contains("needs its capillary number"));
   CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"rigid\"\nCa = 0.1\n"), Contains("rigid particle has no capillary number"));
-  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa = 0.1\nCa_seed = 0.05\n"), Contains("not both"));
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa = 0.1\nCa_shen2018 = 0.05\n"), Contains("not both"));
   CHECK_THROWS_WITH(parse("[domain]\n"), Contains("no [[cell]]"));
   CHECK_THROWS_WITH(parse("[domain\nwalls = 1\n"), Contains("not valid TOML"));
   CHECK_THROWS_WITH(parse("[numerics]\nprecondition_every = 5\n" + capsule),
@@ -102,6 +102,11 @@ TEST_CASE("Scene: the semi-implicit integrators and their preconditioner are res
   CHECK_THROWS_WITH(parse("[numerics]\nvolume_correction = 0.1\n" + capsule), Contains("[numerics] volume_correction") && Contains("out of range"));
   CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"ros2\"\n[[cell]]\nmodel = \"rigid\"\n"),
                     Contains("deformable cells with viscosity_ratio 1 only"));
+}
+
+TEST_CASE("Scene: the old key Ca_seed is refused with its new name", "[scene]") {
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa_seed = 0.05\n"), Contains("test.toml:3") && Contains("now called Ca_shen2018"));
+  CHECK(parse("[[cell]]\nmodel = \"capsule\"\nCa_shen2018 = 0.05\n").cells[0].Ca == Approx(0.15));
 }
 
 TEST_CASE("Scene: cells crossing a wall and overlapping cells are refused with the fix", "[scene]") {
@@ -215,7 +220,7 @@ TEST_CASE("Scene: random placement at a 2D area fraction, reproducible by its se
   CHECK_THROWS_WITH(parse(tpl + "[placement]\ncount = 3\n"), Contains("needs the 2D area fraction"));
 }
 
-TEST_CASE("Scene: random placement in a periodic box fills the box, minimum-image clearance", "[scene]") {
+TEST_CASE("Scene: random placement in a periodic box fills the box, minimum-image clearance", "[scene][slow]") {
   const std::string box = "[domain]\nwalls = \"two\"\ngap = 2.9\nlateral = \"periodic\"\nbox = [18.0, 25.0]\n";
   const std::string cell = "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\n";
   const scene::Scene a = parse(box + cell + "[placement]\ncount = 5\nseed = 7\n");

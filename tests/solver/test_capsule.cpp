@@ -1,5 +1,5 @@
 // Initially spherical capsules in unbounded shear against Barthes-Biesel & Rallison (1981),
-// small deformation (oracles.md): neo-Hookean D = (25/12) Ca, Skalak D = (5/4)(2 + 3C)/(1 + 2C) Ca,
+// small deformation (docs/theory.md section 10): neo-Hookean D = (25/12) Ca, Skalak D = (5/4)(2 + 3C)/(1 + 2C) Ca,
 // Ca = mu gamma_dot a/G_s.
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Drops in unbounded shear against small-deformation theory (oracles.md): Taylor (1934),
+// Drops in unbounded shear against small-deformation theory (docs/theory.md section 10): Taylor (1934),
 // D = Ca (19 lambda + 16)/(16 lambda + 16), angle pi/4 - Ca (2 lambda + 3)(19 lambda + 16)/(80 (lambda + 1)).
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -93,7 +93,7 @@ TEST_CASE("A drop in shear for 10 strain units: steady, its points moving with t
   CHECK(std::abs(r.D_last / 0.0546875 - 1.0) < 0.005);
 }
 
-TEST_CASE("A drop on the mid-plane between two walls: Shapira and Haber's confinement correction", "[solver][walls]") {
+TEST_CASE("A drop on the mid-plane between two walls: Shapira and Haber's confinement correction", "[solver][walls][validation]") {
   // D = Ca (19 lambda + 16)/(16 lambda + 16) [1 + 5.6996 (1 + 2.5 lambda)/(1 + lambda) (a/W)^3], lambda = 1
   const double Ca = 0.05, DT = Ca * 35.0 / 32.0;
   for (double W : {4.0, 6.0}) {
@@ -161,7 +161,7 @@ TEST_CASE("Two capsules crossing in shear at a minimum gap below 0.05 R", "[solv
 
 TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsample 3, at 2 its aliased loads propel it",
           "[solver][hard]") {
-  // one red cell (nu = 0.64, Skalak C = 200, the seed's Ca) at the origin of unbounded shear: by
+  // one red cell (nu = 0.64, Skalak C = 200, the paper's Ca) at the origin of unbounded shear: by
   // symmetry its centroid stays there. p = 6, ROS2 at dt = 0.01 for half a strain unit. The scene
   // resolves upsample to 3 for such a membrane; with upsample = 2 the loads alias and the cell
   // swims off (measured: 1.0 R by t = 0.25), at p = 8 and 10 within two strain units. (p = 6 is

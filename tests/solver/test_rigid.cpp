@@ -1,5 +1,5 @@
 // Rigid particles by the completed double layer (Power & Miranda 1987) against exact results:
-// Stokes drag and torque of a sphere, a free sphere in shear (oracles.md), and Jeffery's (1922)
+// Stokes drag and torque of a sphere, a free sphere in shear (docs/theory.md section 10), and Jeffery's (1922)
 // rotation rate of a spheroid in shear, -1/(r^2 + 1) with its axis along the flow and -r^2/(r^2 + 1)
 // along the gradient (r the aspect ratio).
 #include <catch2/catch.hpp>
@@ -75,7 +75,7 @@ TEST_CASE("Free rigid sphere in shear translates with the flow and rotates at -g
   CHECK((m.Omega - Eigen::Vector3d(0, -0.5, 0)).norm() < 1e-10);
 }
 
-TEST_CASE("Rigid prolate spheroid in shear: Jeffery's rotation rates, GMRES bounded in p", "[solver]") {
+TEST_CASE("Rigid prolate spheroid in shear: Jeffery's rotation rates, GMRES bounded in p", "[solver][validation]") {
   const double r = 2.0;  // axes (1, 1, 2)
   std::vector<int> its;
   for (int p : {8, 12, 16}) {

@@ -1,5 +1,5 @@
 // The semi-implicit schemes: on a bending-dominated capsule at a step ten times beyond the explicit
-// stability limit (physics.md section 7: explicit bending is limited by dt ~ 1/(kb p^3)), Euler at
+// stability limit (docs/theory.md section 6: explicit bending is limited by dt ~ 1/(kb p^3)), Euler at
 // first and ROS2 at second order; and the per-cell preconditioner on a red cell whose Skalak
 // membrane (C = 200) makes the step stiff.
 #include <catch2/catch.hpp>
@@ -94,7 +94,7 @@ TEST_CASE("ROS2 steps converge at second order beyond the explicit bending limit
 }
 
 namespace {
-// A red cell with the seed's nearly area-preserving Skalak membrane (C = 200) at Ca = 0.15 and the
+// A red cell with the paper's nearly area-preserving Skalak membrane (C = 200) at Ca = 0.15 and the
 // red cell's bending modulus: area dilation makes the step stiff (explicit steps of about 4e-4 at
 // p = 8). p = 6.
 std::vector<solver::CellSpec> stiff_rbc() {

@@ -1,6 +1,6 @@
 // The stresslet diagnostic against the far field it defines (for a force density on a sphere with
 // no net force or torque, the single layer far away is -(3/8 pi) r_i r_j r_k S_jk/r^5), and the
-// wall lift it predicts for a capsule far from a wall (oracles.md).
+// wall lift it predicts for a capsule far from a wall (docs/theory.md section 7).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -68,7 +68,7 @@ std::pair<double, double> lift_run(const std::string& text, double* h_mean) {
 }  // namespace
 
 TEST_CASE("Capsule lift far from a wall: -9 S_xx/(64 pi h^2) with the stresslet measured in unbounded shear",
-          "[solver][walls]") {
+          "[solver][walls][validation]") {
   const std::string cell =
       "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = 0.15\naxis = [0.0, 0.0, 1.0]\n"
       "center = [6.0, 0.0, 0.0]\n[numerics]\np = 6\nupsample = 2\ndt = 0.02\n";

@@ -37,7 +37,7 @@ Track run(const std::string& text, double t_end) {
 const std::string walls = "[domain]\nwalls = \"two\"\ngap = 3.0\n";
 }  // namespace
 
-TEST_CASE("A capsule between two walls started off the mid-plane migrates towards it", "[solver][walls]") {
+TEST_CASE("A capsule between two walls started off the mid-plane migrates towards it", "[solver][walls][slow]") {
   const Track tr = run(walls +
                            "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = 0.15\n"
                            "center = [0.4, 0.0, 0.0]\naxis = [0.0, 0.0, 1.0]\n"
@@ -53,7 +53,7 @@ TEST_CASE("A capsule between two walls started off the mid-plane migrates toward
   CHECK(tr.volume_error < 2e-3);
 }
 
-TEST_CASE("A rigid sphere between two walls off the mid-plane does not migrate (Stokes reversibility)", "[solver][walls]") {
+TEST_CASE("A rigid sphere between two walls off the mid-plane does not migrate (Stokes reversibility)", "[solver][walls][slow]") {
   const Track tr = run(walls + "[[cell]]\nmodel = \"rigid\"\ncenter = [0.2, 0.0, 0.0]\n[numerics]\np = 8\nupsample = 2\ndt = 0.25\nintegrator = \"heun\"\n",
                        0.5);
   REQUIRE(tr.finite);
@@ -112,7 +112,7 @@ BoxComparison compare_boxes(Cells&& cells, Deform&& deform) {
 }  // namespace
 
 TEST_CASE("A periodic box between two walls: images across the boundary, and the unbounded gap as the box grows",
-          "[solver][walls]") {
+          "[solver][walls][slow]") {
   const BoxComparison r = compare_boxes(
       [](double z2) {
         return "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.05, 0.0, -1.4]\n"
@@ -130,7 +130,7 @@ TEST_CASE("A periodic box between two walls: images across the boundary, and the
 }
 
 TEST_CASE("A periodic box between two walls with a rigid sphere and a viscous drop: the periodic double layer",
-          "[solver][walls]") {
+          "[solver][walls][slow]") {
   // the same checks as for capsules, now through GMRES with the periodic stress kernel
   const BoxComparison r = compare_boxes(
       [](double z2) {
@@ -146,7 +146,7 @@ TEST_CASE("A periodic box between two walls with a rigid sphere and a viscous dr
 }
 
 TEST_CASE("A periodic box between two walls: the velocities are continuous as a pair of cells crosses half a box",
-          "[solver][walls]") {
+          "[solver][walls][slow]") {
   // Each source cell is taken at its periodic image nearest the target cell: the central image
   // with the Stokeslet and Blake images on the fine grids and the smooth part on the order-q_wall
   // grid, the others through the smooth part only. Where the nearest image changes (the cells half

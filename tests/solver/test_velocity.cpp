@@ -87,7 +87,7 @@ TEST_CASE("Velocities do not depend on the number of ranks", "[solver][parallel]
 
 TEST_CASE("Near-singular interactions: two spheres 0.05 apart, exact single-layer fields", "[solver]") {
   // uniform traction 1.5 U_j on unit sphere j gives U_j on its own surface and the Stokes flow past a
-  // translating sphere outside it (oracles.md); the total on sphere 1 is U_1 + that flow of sphere 2.
+  // translating sphere outside it (docs/theory.md section 10); the total on sphere 1 is U_1 + that flow of sphere 2.
   const int p = 12;
   const double gap = 0.05;
   const Eigen::Vector3d c1(0, 0, 0), c2(0, 0, 2 + gap), U1(0.2, 0.1, -0.3), U2(-0.5, 0.4, 0.6);

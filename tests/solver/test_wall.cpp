@@ -36,7 +36,7 @@ double drift_across(const kernels::Kernel& kernel, double* volume_error) {
 }
 }  // namespace
 
-TEST_CASE("Drop next to a wall migrates away from it, in free space it does not", "[solver][walls]") {
+TEST_CASE("Drop next to a wall migrates away from it, in free space it does not", "[solver][walls][slow]") {
   double vw = 0, vf = 0;
   const double wall = drift_across(kernels::BlakeKernel(0.0, 1), &vw);
   const double free = drift_across(kernels::FreeSpaceKernel(), &vf);
@@ -47,8 +47,8 @@ TEST_CASE("Drop next to a wall migrates away from it, in free space it does not"
   CHECK(vf < 1e-5);
 }
 
-TEST_CASE("Rigid sphere approaching a wall: Brenner's exact drag (1961)", "[solver][walls]") {
-  // F/(6 pi mu a U) = 3.0361 at h/a = 1.5431 and 1.4129 at h/a = 3.7622 (oracles.md, "One wall")
+TEST_CASE("Rigid sphere approaching a wall: Brenner's exact drag (1961)", "[solver][walls][validation]") {
+  // F/(6 pi mu a U) = 3.0361 at h/a = 1.5431 and 1.4129 at h/a = 3.7622 (docs/theory.md section 10)
   const int p = 16;
   kernels::BlakeKernel kernel(0.0, 1);
   solver::Discretization d;
@@ -90,8 +90,8 @@ TEST_CASE("A drop with viscosity contrast next to a wall: the double layer of th
   CHECK((u3 - u1).cwiseAbs().maxCoeff() > 1e-3);  // the contrast changes the flow
 }
 
-TEST_CASE("Rigid sphere translating along the mid-plane between two walls: Faxen's drag", "[solver][walls]") {
-  // References (oracles.md, docs/walls.md): Faxen's series
+TEST_CASE("Rigid sphere translating along the mid-plane between two walls: Faxen's drag", "[solver][walls][validation]") {
+  // References (docs/theory.md section 10, docs/walls.md): Faxen's series
   //   F/(6 pi mu a U) = 1/(1 - 1.004 s + 0.418 s^3 + 0.21 s^4 - 0.169 s^5), s = a/l, l = W/2,
   // and the expansion exact through s^5 from the exact kernel (kernels::midplane_drag_expansion:
   // Faxen's law at both ends of the regular part), which has no s^4 term: at the mid-plane the
@@ -150,7 +150,7 @@ void three_capsules(int p, std::vector<sh::ShVector>& x, std::vector<sh::ShVecto
 }
 }  // namespace
 
-TEST_CASE("The smooth part of the two-wall kernel on a coarser grid (q_wall)", "[solver][walls]") {
+TEST_CASE("The smooth part of the two-wall kernel on a coarser grid (q_wall)", "[solver][walls][slow]") {
   // The smooth part (G minus the Stokeslet and both walls' Blake images) evaluated from sources on
   // the order-p grid at targets on the order-q_wall grid and brought back by its expansion: the
   // difference from the order-p grid falls as q_wall grows, and q_wall = p is the default exactly.

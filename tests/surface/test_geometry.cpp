@@ -1,4 +1,4 @@
-// Geometry of SH surfaces against exact values (oracles.md, "Exact identities").
+// Geometry of SH surfaces against exact values (docs/theory.md section 10).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>

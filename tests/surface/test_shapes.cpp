@@ -1,4 +1,4 @@
-// The seed's stress-free reference shapes (blood-crystal-paper.tex: nu = 0.98 capsule, nu = 0.64 RBC).
+// The paper's stress-free reference shapes (Shen et al. 2018: nu = 0.98 capsule, nu = 0.64 RBC).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>

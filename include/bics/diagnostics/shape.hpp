@@ -1,5 +1,5 @@
 #pragma once
-// Shape observables of one cell (physics.md section 8).
+// Shape observables of one cell (docs/theory.md section 7).
 #include <Eigen/Core>
 
 #include "bics/surface/surface.hpp"
@@ -17,7 +17,7 @@ TaylorDeformation taylor_deformation(const surface::Surface& s);
 
 /// Stresslet (Batchelor's sign, traceless, mu = 1) of a cell without viscosity contrast whose
 /// membrane exerts the force density f on the fluid: S = -int sym((x - x_c) f) dA + (trace)/3 I,
-/// so that the disturbance far away is u_i = -(3/8 pi) r_i r_j r_k S_jk/r^5 (physics.md section 8;
+/// so that the disturbance far away is u_i = -(3/8 pi) r_i r_j r_k S_jk/r^5 (docs/theory.md section 7;
 /// the wall lift V = -9 S_xx/(64 pi h^2)). f on the grid of s.
 Eigen::Matrix3d stresslet(const surface::Surface& s, const sh::GridVector& f);
 

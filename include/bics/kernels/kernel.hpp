@@ -2,7 +2,7 @@
 // The Green's-function interface of the boundary-integral solver. A domain (free space, one wall,
 // two walls, periodic boxes) is one Kernel object; the solver never asks which.
 //
-// Normalization (physics.md, oracles.md): velocity u = G . F/(8 pi mu) of a point force F, with the
+// Normalization (docs/theory.md): velocity u = G . F/(8 pi mu) of a point force F, with the
 // free-space Stokeslet S_ij = delta_ij/r + r_i r_j/r^3 and stresslet T_ijk = -6 r_i r_j r_k/r^5,
 // r = x - y. Double layer with density m at y, normal n(y):
 //     u_i(x) = sum_y T_ijk(y, x) m_j n_k,   T_ijk(y, x) = -6 rhat_i rhat_j rhat_k/|rhat|^5, rhat = y - x.

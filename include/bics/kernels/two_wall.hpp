@@ -1,7 +1,7 @@
 #pragma once
 // Two parallel walls (Liron & Mochon 1976): walls at x = -W/2 and x = +W/2, fluid between.
 // G = S + G_W. The wall correction G_W is a homogeneous Stokes flow whose Fourier transform in the
-// wall plane is found per wavenumber k (physics.md section 5): its wall-normal velocity in the basis
+// wall plane is found per wavenumber k (docs/theory.md section 5): its wall-normal velocity in the basis
 // {e^(-k x'), x' e^(-k x'), e^(-k(W-x')), (W-x') e^(-k(W-x'))} (x' = x + W/2; for kW < 1 a
 // series basis without the near-dependence of those four), its normal vorticity in
 // {e^(-k x'), e^(-k(W-x'))}, such that S + G_W has zero velocity on both walls; Hankel transforms

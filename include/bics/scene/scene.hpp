@@ -16,8 +16,8 @@ struct CellConfig {
   std::string law;               // capsule/rbc: "skalak" (default) or "neo-hookean"
   double Ca = 0;                 // capsule/rbc: mu gamma_dot R/G_s; drop: mu gamma_dot R/sigma
   double C = 0;                  // Skalak area-dilation ratio K_alpha/G_s
-  bool from_seed = false;        // Ca and C were given as the paper's (Ca_seed, kappa_alpha/kappa_s)
-  double Ca_seed = 0, kappa_ratio = 0;
+  bool from_paper = false;       // Ca and C were given as the paper's (Ca_shen2018, kappa_alpha/kappa_s)
+  double Ca_shen2018 = 0, kappa_ratio = 0;
   double bending = 0;            // reduced bending modulus kappa_b/(G_s R^2); 0: no bending term
   double spontaneous_curvature = 0;
   double viscosity_ratio = 1.0;  // mu_in/mu (not for rigid)
@@ -100,7 +100,7 @@ std::vector<std::pair<std::string, std::string>> definition(const Scene& s);
 /// symmetry axis turned to `axis`, centroid at `center`.
 sh::ShVector initial_shape(const CellConfig& c, int p);
 
-/// The effects a scene activates (physics.md section 9), in words.
+/// The effects a scene activates (docs/theory.md section 8), in words.
 std::vector<std::string> active_effects(const Scene& s);
 
 }  // namespace bics::scene

@@ -1,6 +1,6 @@
 #pragma once
 // Cells, their membranes and the velocity solver as one right-hand side dx/dt = u(x), and the
-// explicit Runge-Kutta steps that advance it (physics.md section 7).
+// explicit Runge-Kutta steps that advance it (docs/theory.md section 6).
 #include <functional>
 #include <memory>
 #include <vector>

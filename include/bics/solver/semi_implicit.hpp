@@ -1,5 +1,5 @@
 #pragma once
-// Semi-implicit (linearly implicit) steps for stiff membranes (physics.md section 7): the membrane
+// Semi-implicit (linearly implicit) steps for stiff membranes (docs/theory.md section 6): the membrane
 // load is linearized about the current shape, on the frozen geometry of the current step, which
 // gives the approximate Jacobian W = S_n J_n of dx/dt = u(x), with S_n the single-layer operator
 // of the current surfaces (velocity of a load; no imposed flow) and J_n v = (f(x_n + eps v) -

@@ -1,6 +1,6 @@
 #pragma once
 // A run: cells advanced in time by a CellModel and a stepper, with the conservation checks every
-// step (physics.md section 7): each cell's volume and area error against its initial values, an
+// step (docs/theory.md section 6): each cell's volume and area error against its initial values, an
 // optional volume correction (a uniform normal displacement restoring the initial volume, logged
 // whenever applied) and an optional spectral filter of the shapes (for long tank-treading runs).
 #include <cmath>

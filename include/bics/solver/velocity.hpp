@@ -1,5 +1,5 @@
 #pragma once
-// The boundary-integral velocity of all cells (physics.md section 3):
+// The boundary-integral velocity of all cells (docs/theory.md section 3):
 //
 //   (1 + lambda_i)/2 u(x0) = u_inf(x0) + (1/8 pi) sum_j int G(x0, y) f_j(y) dA_y
 //                            + sum_j (1 - lambda_j)/(8 pi) PV int T(y, x0) : u_j(y) n(y) dA_y,
