@@ -23,6 +23,7 @@ pkg_search_module(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)   # parallel flavo
 pkg_search_module(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)  # summary.json
 if(BICS_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
 endif()
@@ -94,7 +95,7 @@ target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig:
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
                apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/accuracy_green.cpp apps/accuracy_drag.cpp apps/accuracy_wall_grid.cpp apps/green.cpp apps/pair.cpp apps/probe.cpp
                apps/check.cpp apps/run.cpp apps/help.cpp)
-target_link_libraries(bics PRIVATE bics_core bics_warnings)
+target_link_libraries(bics PRIVATE bics_core bics_warnings nlohmann_json::nlohmann_json)
 
 if(BICS_BUILD_TESTS)
   enable_testing()

@@ -13,6 +13,7 @@
 // continue at another resolution or time step. Nothing is written before the scene has been validated.
 #include <petscsys.h>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,8 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "bics/diagnostics/shape.hpp"
 #include "bics/io/checkpoint.hpp"
@@ -53,16 +56,6 @@ std::vector<CellRow> gather_rows(const std::vector<CellRow>& local, MPI_Comm com
   std::vector<CellRow> out(all.size() / kRowFields);
   std::copy(all.begin(), all.end(), reinterpret_cast<double*>(out.data()));
   return out;
-}
-
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (c == '\n') o += "\\n";
-    else o += c;
-  }
-  return o;
 }
 
 // the stresslet columns: cells without viscosity contrast, where it is the membrane load's moment
@@ -109,6 +102,63 @@ std::vector<std::string> rows_until(const fs::path& csv, double t, const std::st
   }
   require(keep.size() > 1, csv.string() + " holds no row up to the checkpoint's t = " + std::to_string(t) + fix);
   return keep;
+}
+
+// The resolved scene as JSON fields: the run's definition (scene::definition, "cell2.Ca" as
+// cells[1].Ca, numbers and lists typed) and the keys that may change on resume.
+nlohmann::ordered_json resolved_json(const scene::Scene& s, const std::vector<std::pair<std::string, std::string>>& def) {
+  auto value = [](const std::string& key, const std::string& v) -> nlohmann::ordered_json {
+    if (v == "true" || v == "false") return v == "true";
+    for (const char* k : {"numerics.p", "numerics.upsample", "numerics.wall_order", "numerics.precondition_every"})
+      if (key == k) return std::stol(v);
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (!v.empty() && end == v.c_str() + v.size()) return d;
+    if (v.size() > 1 && v.front() == '[' && v.back() == ']') {
+      nlohmann::ordered_json a = nlohmann::ordered_json::array();
+      std::stringstream ss(v.substr(1, v.size() - 2));
+      for (std::string x; std::getline(ss, x, ',');) a.push_back(std::strtod(x.c_str(), nullptr));
+      return a;
+    }
+    return v;
+  };
+  nlohmann::ordered_json r;
+  for (const auto& [key, v] : def) {
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) continue;  // "cells": the count, the length of r["cells"]
+    const std::string head = key.substr(0, dot), tail = key.substr(dot + 1);
+    if (head.rfind("cell", 0) == 0 && head.size() > 4 && std::isdigit(static_cast<unsigned char>(head[4]))) {
+      const std::size_t i = std::stoul(head.substr(4)) - 1;
+      while (r["cells"].size() <= i) r["cells"].push_back(nlohmann::ordered_json::object());
+      r["cells"][i][tail] = value(key, v);
+    } else {
+      r[head][tail] = value(key, v);
+    }
+  }
+  r["numerics"]["dt"] = s.numerics.dt;
+  r["numerics"]["t_end"] = s.numerics.t_end;
+  r["numerics"]["volume_correction"] = s.numerics.volume_correction;
+  if (!s.numerics.kernel_cache.empty()) r["numerics"]["kernel_cache"] = s.numerics.kernel_cache;
+  r["output"] = {{"every", s.output.every},
+                 {"checkpoint_every", s.output.checkpoint_every},
+                 {"checkpoints_kept", s.output.checkpoints_kept},
+                 {"surfaces", s.output.surfaces},
+                 {"surfaces_every", s.output.surfaces_every}};
+  return r;
+}
+
+// The units of every number in the outputs, and their SI values for a scene in physical units.
+nlohmann::ordered_json units_json(const scene::Scene& s) {
+  nlohmann::ordered_json u = {{"length", "R (equivalent-sphere radius)"},
+                              {"time", "1/shear_rate"},
+                              {"velocity", "shear_rate R"},
+                              {"stress", "mu shear_rate (mu: the suspending fluid's viscosity)"}};
+  if (s.units.system == "physical") {
+    const double R = s.units.radius_um * 1e-6, rate = s.units.shear_rate_per_s, mu = s.units.viscosity_mPas * 1e-3;
+    u["SI"] = {{"R_m", R}, {"time_s", 1.0 / rate}, {"velocity_m_per_s", rate * R}, {"stress_Pa", mu * rate},
+               {"tension_N_per_m", mu * rate * R}};
+  }
+  return u;
 }
 
 // --from starts a new run from another run's state: its numerics may differ, and its cells'
@@ -474,27 +524,25 @@ int run(const Args& args) {
   const std::vector<CellRow> final_rows = local_rows();
   if (rank == 0) {
     // written whole or not at all: its presence marks a finished run
+    nlohmann::ordered_json j;
+    j["bics_version"] = bics::version;
+    j["scene"] = scene_path;
+    if (!from.empty()) j["from"] = from;
+    if (!changed.empty()) j["allowed_changes"] = changed;
+    j["resolved"] = resolved_json(s, definition);
+    j["units"] = units_json(s);
+    j["description"] = scene::describe(s);
+    j["t_end"] = sim.time();
+    j["steps"] = sim.steps();
+    j["wall_seconds"] = wall_total;
+    for (const CellRow& r : final_rows)
+      j["cells"].push_back({{"centroid", {r.x, r.y, r.z}}, {"D", r.D}, {"angle", r.angle}, {"volume_error", r.dV},
+                            {"area_error", r.dA}});
+    nlohmann::ordered_json timing = nlohmann::ordered_json::object();
+    for (const auto& [name, seconds] : log::times()) timing[name] = seconds;
+    j["timing_seconds_rank0"] = timing;
     std::ofstream js(dir / "summary.json.tmp");
-    js.precision(12);
-    js << "{\n  \"bics_version\": \"" << bics::version << "\",\n  \"scene\": \"" << json_escape(scene_path) << "\",\n"
-       << (from.empty() ? std::string() : "  \"from\": \"" + json_escape(from) + "\",\n")
-       << (changed.empty() ? std::string() : [&] {
-            std::string a = "  \"allowed_changes\": [";
-            for (std::size_t i = 0; i < changed.size(); ++i) a += (i ? ", \"" : "\"") + json_escape(changed[i]) + "\"";
-            return a + "],\n";
-          }())
-       << "  \"resolved\": \"" << json_escape(scene::describe(s)) << "\",\n"
-       << "  \"t_end\": " << sim.time() << ",\n  \"steps\": " << sim.steps() << ",\n  \"wall_seconds\": " << wall_total << ",\n"
-       << "  \"cells\": [\n";
-    for (std::size_t i = 0; i < final_rows.size(); ++i) {
-      const CellRow& r = final_rows[i];
-      js << "    {\"centroid\": [" << r.x << ", " << r.y << ", " << r.z << "], \"D\": " << r.D << ", \"angle\": " << r.angle
-         << ", \"volume_error\": " << r.dV << ", \"area_error\": " << r.dA << "}" << (i + 1 < final_rows.size() ? "," : "") << "\n";
-    }
-    js << "  ],\n  \"timing_seconds_rank0\": {";
-    const auto t = log::times();
-    for (std::size_t i = 0; i < t.size(); ++i) js << (i ? ", " : "") << "\"" << t[i].first << "\": " << t[i].second;
-    js << "}\n}\n";
+    js << j.dump(2) << "\n";
     js.close();
     require(bool(js), "cannot write " + (dir / "summary.json.tmp").string() + "; is the disk full?");
     fs::rename(dir / "summary.json.tmp", dir / "summary.json");

@@ -60,10 +60,17 @@ def main():
             raise SystemExit(f"{summary_path} is missing (the run has not finished): give the box with --box Ly,Lz")
         with open(summary_path) as f:
             summary = json.load(f)
-        m = re.search(r"box L_y x L_z = ([0-9.eE+-]+) x ([0-9.eE+-]+)", summary["resolved"])
-        if not m:
-            raise SystemExit(f"{a.dir}: not a run in a periodic box (no box in summary.json)")
-        Ly, Lz = float(m.group(1)), float(m.group(2))
+        resolved = summary.get("resolved")
+        if isinstance(resolved, dict):  # the resolved scene as fields
+            box = resolved.get("domain", {}).get("box")
+            if not box:
+                raise SystemExit(f"{a.dir}: not a run in a periodic box (no domain.box in summary.json)")
+            Ly, Lz = float(box[0]), float(box[1])
+        else:  # summary.json of an earlier bics: the resolved scene as text
+            m = re.search(r"box L_y x L_z = ([0-9.eE+-]+) x ([0-9.eE+-]+)", resolved or "")
+            if not m:
+                raise SystemExit(f"{a.dir}: not a run in a periodic box (no box in summary.json)")
+            Ly, Lz = float(m.group(1)), float(m.group(2))
     with open(os.path.join(a.dir, "diagnostics.csv")) as f:
         rows = list(csv.DictReader(f))
     if len(rows) < 2:

@@ -113,9 +113,26 @@ scene 0.25 0.3 > ca3.toml
 refused 1 "--from: the scene changes what defined the run.*cell1.Ca.*--allow-changed" run ca3.toml -o f --from "$ck"
 [ ! -e f ] || fail "a refused --from wrote output"
 refused 0 "note: --from with a changed definition: cell1.Ca" run ca3.toml -o f --from "$ck" --allow-changed cell.Ca
-grep -q '"allowed_changes": \["cell1.Ca: the checkpoint has 0.20000000000000001, the scene 0.25"\]' f/summary.json ||
-  fail "summary.json records the allowed change"
+/usr/bin/python3 - f/summary.json <<'PY' || fail "summary.json records the allowed change and the resolved scene as fields"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["allowed_changes"] == ["cell1.Ca: the checkpoint has 0.20000000000000001, the scene 0.25"], s["allowed_changes"]
+assert s["from"].endswith(".h5")
+r = s["resolved"]
+assert r["cells"][0]["Ca"] == 0.25 and r["cells"][1]["model"] == "drop" and r["cells"][1]["center"] == [0.3, 0.0, 1.3], r["cells"]
+assert r["numerics"]["p"] == 4 and r["numerics"]["t_end"] == 0.3 and r["domain"]["walls"] == "none"
+assert s["units"]["length"].startswith("R") and "SI" not in s["units"]
+assert len(s["cells"]) == 2 and s["steps"] == 30
+PY
 refused 1 "--allow-changed goes with --from" run a.toml -o g --allow-changed cell.Ca
+# a scene in physical units: summary.json gives the SI values of the units
+printf '[units]\nsystem = "physical"\nradius = 4.0\nviscosity = 1.2\n[flow]\nshear_rate = 100.0\n[[cell]]\nmodel = "drop"\nsurface_tension = 10.0\n[numerics]\np = 4\ndt = 0.0001\nt_end = 0.0003\n[output]\nsurfaces = false\n' > phys.toml
+refused 0 "finished" run phys.toml -o phys
+/usr/bin/python3 - phys/summary.json <<'PY' || fail "summary.json gives the SI units of a physical scene"
+import json, sys
+u = json.load(open(sys.argv[1]))["units"]["SI"]
+assert abs(u["R_m"] - 4e-6) < 1e-18 and abs(u["time_s"] - 0.01) < 1e-15 and abs(u["stress_Pa"] - 0.12) < 1e-12, u
+PY
 
 # a checkpoint that holds a non-finite state: named by its cell's number (from 1) and the cause
 if /usr/bin/python3 -c 'import h5py, numpy' 2> /dev/null; then
