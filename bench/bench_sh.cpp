@@ -1,8 +1,7 @@
 // Cost of the SH transforms, rotations and geometry evaluation versus p.
 //   build/release/bench/bench_sh [--benchmark_format=csv]
 // docs/method-sh-surfaces.md quotes the fitted cost exponents (scripts/bench_exponents.py).
-#include <benchmark/benchmark.h>
-#include <petscsys.h>
+#include "petsc_main.hpp"
 
 #include "bics/sh/rotation.hpp"
 #include "bics/surface/shapes.hpp"
@@ -53,12 +52,4 @@ BENCHMARK(BM_Synthesize)->RangeMultiplier(2)->Range(8, 64)->Complexity();
 BENCHMARK(BM_Geometry)->RangeMultiplier(2)->Range(8, 64)->Complexity();
 BENCHMARK(BM_LatitudeRotation)->RangeMultiplier(2)->Range(8, 32)->Complexity();
 
-int main(int argc, char** argv) {
-  int pargc = 1;
-  PetscInitialize(&pargc, &argv, nullptr, nullptr);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  PetscFinalize();
-  return 0;
-}
+int main(int argc, char** argv) { return run_benchmarks(argc, argv); }

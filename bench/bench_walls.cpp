@@ -5,8 +5,7 @@
 // the timing; docs/performance.md keeps the figures and their ratio. Also the cost per pair of
 // points of the periodic two-wall kernel's smooth part, split into its two pieces.
 //   build/release/bench/bench_walls [--benchmark_format=csv]
-#include <benchmark/benchmark.h>
-#include <petscsys.h>
+#include "petsc_main.hpp"
 
 #include <fstream>
 #include <map>
@@ -128,12 +127,4 @@ BENCHMARK(BM_PeriodicPart);
 BENCHMARK(BM_FreeSpaceStokeslet);
 BENCHMARK(BM_Velocity)->ArgsProduct({{6, 8, 12}, {1, 0}})->ArgNames({"p", "walls"})->Unit(benchmark::kMillisecond);
 
-int main(int argc, char** argv) {
-  int pargc = 1;
-  PetscInitialize(&pargc, &argv, nullptr, nullptr);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  PetscFinalize();
-  return 0;
-}
+int main(int argc, char** argv) { return run_benchmarks(argc, argv); }
