@@ -81,19 +81,11 @@ endfunction()
 bics_expect("cli:accuracy-surface" 0 "^case,quantity,param,value,error,seconds" accuracy surface --csv --pmax 8)
 bics_expect("cli:accuracy-membrane" 0 "capsule:skalak-C1,load-max-rel,8," accuracy membrane --csv --pmax 8)
 bics_expect("cli:accuracy-quadrature-bad-pmax" 1 "--pmax must lie in \\[8, 36\\]" accuracy quadrature --pmax 99)
-# the cells' mean velocities change by about 7.5e-7 at q = p - 2 (sources on the order-p grid)
-bics_expect("cli:accuracy-wall-grid" 0 "wall-grid:p=6,cell-mean,4,4,[0-9.]+e-0[67]," accuracy wall-grid --csv --pmax 6)
 bics_expect("cli:accuracy-drag-bad-pmax" 1 "--pmax must lie in \\[4, 16\\]" accuracy drag --pmax 2)
 bics_expect("cli:accuracy-green" 0 "two-wall-fast,ns-per-tensor,(1e-06|9[.]9+[0-9]*e-07)," accuracy green --csv --pairs 10 --tolmin 1e-6)
 bics_expect("cli:unknown-study" 1 "unknown" accuracy nosuchstudy)
-# bics green: the one-wall regular part at the source is diag(-3/(2h), -3/(4h), -3/(4h)); h = 2 here
-bics_expect("cli:green-one-wall-regular" 0 "^-7.5000000000000000e-01 +-?0.0000000000000000e\\+00 +-?0.0000000000000000e\\+00$"
-            green --walls one --source 2,0,0 --target 2,0,0 --regular)
 bics_expect("cli:green-target-in-wall" 1 "must lie in the fluid" green --walls one --source 1,0,0 --target -1,0,0)
 bics_expect("cli:green-bad-point" 1 "three comma-separated numbers" green --walls none --source 1,0 --target 0,0,0)
-# bics green --walls two: the mid-plane regular part along the walls, -(3/4) l G' = 1.00412 for W = 2
-bics_expect("cli:green-two-walls-regular" 0 "-1.33882811[0-9]*e\\+00 *$"
-            green --walls two --gap 2 --source 0,0,0 --target 0,0,0 --regular --tol 1e-8)
 bics_expect("cli:green-two-walls-outside" 1 "must lie between the walls" green --walls two --gap 2 --source 0,0,0 --target 1.2,0,0)
 # the periodic stress kernel through bics green (its values are tested in tests/kernels)
 bics_expect("cli:green-periodic-stress" 0 "stress kernel"
@@ -131,6 +123,8 @@ bics_case("cases:run-from" run_from.sh)
 bics_case("cases:run-resume" run_resume.sh parallel)
 bics_case("cases:pair-resume" pair_resume.sh parallel)
 bics_case("cases:probe" probe.sh)
+bics_case("cases:accuracy-wall-grid" accuracy_wall_grid.sh)
+bics_case("cases:green-values" green_values.sh)
 bics_case("cases:bad-input" bad_input.sh)
 bics_case("cases:kill-resume" kill_resume.sh)
 # scripts/plot_pair.py --summary (tumbles, period means) on a made-up pair with known answers; by
