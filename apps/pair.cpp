@@ -342,6 +342,7 @@ int pair(const Args& args) {
         orbit_file << orbit.back().t << "," << orbit.back().dX << "," << orbit.back().dZ << "," << dv << "," << da << std::endl;
     };
     const auto t0 = std::chrono::steady_clock::now();
+    const double t_start = sim.time();
     auto wall_now = [&] { return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     auto save_state = [&]() {
       io::Checkpoint c = io::snapshot(sim, p, comm, wall_now());
@@ -390,9 +391,17 @@ int pair(const Args& args) {
         }
         last_window = last;
       }
-      if (rank == 0 && orbit.size() % 50 == 1)
-        std::fprintf(stderr, "W = %g R: t = %.10g  dZ = %.4f (%.4f W)  dX = %.4f\n", W, sim.time(), orbit.back().dZ,
-                     orbit.back().dZ / W, orbit.back().dX);
+      if (rank == 0 && orbit.size() % 50 == 1) {
+        // the rate of dZ over the last strain unit, and the time left at most (to --t-max, at the
+        // pace since this run's start)
+        const Point& back = orbit.back();
+        const Point& before = orbit[orbit.size() > 10 ? orbit.size() - 11 : 0];
+        const double rate = back.t > before.t ? (back.dZ - before.dZ) / (back.t - before.t) : 0.0;
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_max - sim.time());
+        std::fprintf(stderr, "W = %g R: t = %.10g  dZ = %.4f (%.4f W)  dX = %.4f  dZ rate %+.2e R per unit  elapsed %.0f s  "
+                     "left ~%.0f s at most\n", W, sim.time(), back.dZ, back.dZ / W, back.dX, rate, el, left);
+      }
       if (stop_here && !stationary) return stop(), 0;
     }
     save_state();  // the final state: bics run DIR/scene-W<W>.toml --from it runs the pair on as a scene
