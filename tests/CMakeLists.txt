@@ -16,6 +16,7 @@ add_executable(bics_tests
   quadrature/test_singular.cpp
   quadrature/test_near.cpp
   solver/test_velocity.cpp
+  solver/test_krylov.cpp
   solver/test_drop.cpp
   solver/test_capsule.cpp
   solver/test_integrators.cpp

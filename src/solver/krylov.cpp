@@ -39,56 +39,76 @@ void check(PetscErrorCode e) {
 }
 }  // namespace
 
+GmresSolver::GmresSolver(MPI_Comm comm, const std::string& prefix, PetscInt nloc, bool preconditioned, double rtol,
+                         int max_it)
+    : nloc_(nloc), preconditioned_(preconditioned) {
+  try {
+    check(MatCreateShell(comm, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, &op_, &A_));
+    check(MatShellSetOperation(A_, MATOP_MULT, (void (*)(void))shell_mult));
+    check(MatCreateVecs(A_, &x_, &b_));
+    check(KSPCreate(comm, &ksp_));
+    check(KSPSetOptionsPrefix(ksp_, prefix.c_str()));
+    check(KSPSetType(ksp_, KSPGMRES));
+    check(KSPSetOperators(ksp_, A_, A_));
+    PC pc;
+    check(KSPGetPC(ksp_, &pc));
+    if (preconditioned) {
+      check(PCSetType(pc, PCSHELL));
+      check(PCShellSetContext(pc, &pm_));
+      check(PCShellSetApply(pc, shell_pc));
+      check(PCShellSetName(pc, "bics block"));
+      check(KSPSetPCSide(ksp_, PC_RIGHT));
+    } else {
+      check(PCSetType(pc, PCNONE));
+    }
+    check(KSPSetTolerances(ksp_, rtol, PETSC_DEFAULT, PETSC_DEFAULT, max_it));
+    check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
+    check(KSPSetFromOptions(ksp_));
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+GmresSolver::~GmresSolver() { release(); }
+
+void GmresSolver::release() {
+  if (ksp_) KSPDestroy(&ksp_);
+  if (b_) VecDestroy(&b_);
+  if (x_) VecDestroy(&x_);
+  if (A_) MatDestroy(&A_);
+}
+
+KrylovResult GmresSolver::solve(const LinearMap& apply, const std::vector<double>& b, std::vector<double>& x,
+                                const LinearMap* precondition) {
+  require(b.size() == std::size_t(nloc_) && x.size() == std::size_t(nloc_), "GMRES: the vectors must have the solver's size");
+  require(!preconditioned_ || precondition, "GMRES: a preconditioned solver needs its preconditioner");
+  op_ = apply;
+  pm_ = preconditioned_ ? *precondition : LinearMap();
+  PetscScalar* p = nullptr;
+  check(VecGetArray(b_, &p));
+  std::copy(b.begin(), b.end(), p);
+  check(VecRestoreArray(b_, &p));
+  check(VecGetArray(x_, &p));
+  std::copy(x.begin(), x.end(), p);
+  check(VecRestoreArray(x_, &p));
+  check(KSPSolve(ksp_, b_, x_));
+  KSPConvergedReason reason;
+  PetscInt its = 0;
+  check(KSPGetConvergedReason(ksp_, &reason));
+  check(KSPGetIterationNumber(ksp_, &its));
+  const PetscScalar* r = nullptr;
+  check(VecGetArrayRead(x_, &r));
+  std::copy(r, r + x.size(), x.begin());
+  check(VecRestoreArrayRead(x_, &r));
+  return {int(its), reason > 0, KSPConvergedReasons[reason]};
+}
+
 KrylovResult gmres_solve(MPI_Comm comm, const char* prefix, PetscInt nloc, const LinearMap& apply,
                          const std::vector<double>& b, std::vector<double>& x, double rtol, int max_it,
                          const LinearMap* precondition) {
-  LinearMap op = apply;
-  LinearMap pm = precondition ? *precondition : LinearMap();
-  Mat A;
-  Vec bv, xv;
-  KSP ksp;
-  check(MatCreateShell(comm, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, &op, &A));
-  check(MatShellSetOperation(A, MATOP_MULT, (void (*)(void))shell_mult));
-  check(MatCreateVecs(A, &xv, &bv));
-  PetscScalar* p = nullptr;
-  check(VecGetArray(bv, &p));
-  std::copy(b.begin(), b.end(), p);
-  check(VecRestoreArray(bv, &p));
-  check(VecGetArray(xv, &p));
-  std::copy(x.begin(), x.end(), p);
-  check(VecRestoreArray(xv, &p));
-  check(KSPCreate(comm, &ksp));
-  check(KSPSetOptionsPrefix(ksp, prefix));
-  check(KSPSetType(ksp, KSPGMRES));
-  check(KSPSetOperators(ksp, A, A));
-  PC pc;
-  check(KSPGetPC(ksp, &pc));
-  if (precondition) {
-    check(PCSetType(pc, PCSHELL));
-    check(PCShellSetContext(pc, &pm));
-    check(PCShellSetApply(pc, shell_pc));
-    check(PCShellSetName(pc, "bics block"));
-    check(KSPSetPCSide(ksp, PC_RIGHT));
-  } else {
-    check(PCSetType(pc, PCNONE));
-  }
-  check(KSPSetTolerances(ksp, rtol, PETSC_DEFAULT, PETSC_DEFAULT, max_it));
-  check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));
-  check(KSPSetFromOptions(ksp));
-  check(KSPSolve(ksp, bv, xv));
-  KSPConvergedReason reason;
-  PetscInt its = 0;
-  check(KSPGetConvergedReason(ksp, &reason));
-  check(KSPGetIterationNumber(ksp, &its));
-  const PetscScalar* r = nullptr;
-  check(VecGetArrayRead(xv, &r));
-  std::copy(r, r + x.size(), x.begin());
-  check(VecRestoreArrayRead(xv, &r));
-  KSPDestroy(&ksp);
-  VecDestroy(&bv);
-  VecDestroy(&xv);
-  MatDestroy(&A);
-  return {int(its), reason > 0, KSPConvergedReasons[reason]};
+  GmresSolver s(comm, prefix, nloc, precondition != nullptr, rtol, max_it);
+  return s.solve(apply, b, x, precondition);
 }
 
 }  // namespace bics::solver

@@ -148,8 +148,10 @@ void SemiImplicit::step(double dt, std::vector<sh::ShVector>& x) {
     std::vector<double> b(n * m);
     pack(r, b.data(), p);
     std::vector<double> k = b;
-    const KrylovResult res = gmres_solve(linear_.comm(), "bics_si_", PetscInt(b.size()), apply, b, k, o_.gmres_rtol,
-                                         o_.max_iterations, o_.precondition_every > 0 ? &precondition : nullptr);
+    const bool pre = o_.precondition_every > 0;
+    if (!gmres_ || gmres_->local_size() != PetscInt(b.size()))
+      gmres_ = std::make_unique<GmresSolver>(linear_.comm(), "bics_si_", PetscInt(b.size()), pre, o_.gmres_rtol, o_.max_iterations);
+    const KrylovResult res = gmres_->solve(apply, b, k, pre ? &precondition : nullptr);
     iterations_ += res.iterations;
     if (!res.converged) throw Error("GMRES did not converge in the semi-implicit step (" + res.reason + "); reduce dt");
     return unpack(k.data(), n, p);

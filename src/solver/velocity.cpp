@@ -515,9 +515,10 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
   for (std::size_t i = 0; i < nc; ++i)  // rigid rows carry -b (see apply)
     Eigen::Map<Points>(b.data() + i * per, cells.npts_p, 3) = bodies[i].rigid ? Points(-rhs[i]) : rhs[i];
   sol = b;  // initial guess: the lambda = 1 velocity
-  const KrylovResult r = gmres_solve(comm_, "bics_", PetscInt(nc * per),
-                                     [&](const double* in, double* out) { apply(cells, in, out); }, b, sol,
-                                     d_.gmres_rtol, d_.gmres_max_it);
+  // the Mat and KSP are made once and kept while the number of unknowns stays (a run's cells)
+  if (!gmres_ || gmres_->local_size() != PetscInt(nc * per))
+    gmres_ = std::make_unique<GmresSolver>(comm_, "bics_", PetscInt(nc * per), false, d_.gmres_rtol, d_.gmres_max_it);
+  const KrylovResult r = gmres_->solve([&](const double* in, double* out) { apply(cells, in, out); }, b, sol);
   iterations_ = r.iterations;
   if (!r.converged)
     throw Error("GMRES did not converge in the velocity solve (" + r.reason + " after " + std::to_string(r.iterations) +

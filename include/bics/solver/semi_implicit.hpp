@@ -17,6 +17,7 @@
 #include <Eigen/Dense>
 #include <memory>
 
+#include "bics/solver/krylov.hpp"
 #include "bics/solver/model.hpp"
 
 namespace bics::solver {
@@ -49,6 +50,7 @@ class SemiImplicit {
   std::unique_ptr<VelocitySolver> self_;  // single-cell solver for the preconditioner's blocks
   std::vector<Eigen::MatrixXd> single_layers_;  // per cell: its own single layer, load -> velocity coefficients
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> blocks_;
+  std::unique_ptr<GmresSolver> gmres_;  // made on the first step, kept for the run
   int since_build_ = 0;  // steps since the single-layer matrices were built
   int iterations_ = 0;
 };

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "bics/kernels/kernel.hpp"
+#include "bics/solver/krylov.hpp"
 #include "bics/quadrature/near.hpp"
 #include "bics/quadrature/singular.hpp"
 #include "bics/quadrature/sources.hpp"
@@ -107,6 +108,7 @@ class VelocitySolver {
   sh::ShTransform tp_, tq_, tnear_, tw_;  // tw_: the smooth wall part's grid (order q_wall)
   quadrature::SingularQuadrature singular_;
   int iterations_ = 0, near_targets_ = 0;
+  std::unique_ptr<GmresSolver> gmres_;  // made on the first solve that needs it
 };
 
 }  // namespace bics::solver
