@@ -304,6 +304,14 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     if (!units.has("viscosity")) units.fail("viscosity", "physical units need the fluid viscosity in mPa s, e.g. viscosity = 1.2");
     s.units.radius_um = units.number("radius", 1.0, 0.0, 1e6, true);
     s.units.viscosity_mPas = units.number("viscosity", 1.0, 0.0, 1e9, true);
+    // values in the wrong unit: no liquid is thinner than about 0.2 mPa s (water 0.9, plasma 1.2),
+    // and no cell smaller than a tenth of a micrometre
+    if (s.units.viscosity_mPas < 0.1)
+      units.fail("viscosity", fmt(s.units.viscosity_mPas) + " mPa s is thinner than any liquid; it looks like a value in Pa s (" +
+                                  fmt(s.units.viscosity_mPas) + " Pa s = " + fmt(1e3 * s.units.viscosity_mPas) +
+                                  " mPa s): give the viscosity in mPa s");
+    if (s.units.radius_um < 0.1)
+      units.fail("radius", fmt(s.units.radius_um) + " um is smaller than any cell; it looks like a value in m or mm: give R in um");
   } else {
     for (const char* k : {"radius", "viscosity"})
       if (units.has(k)) units.fail(k, "applies to system = \"physical\" only");

@@ -104,6 +104,16 @@ TEST_CASE("Scene: the semi-implicit integrators and their preconditioner are res
                     Contains("deformable cells with viscosity_ratio 1 only"));
 }
 
+TEST_CASE("Scene: a physical viscosity or radius in the wrong unit is refused with the fix", "[scene]") {
+  const std::string cell = "[flow]\nshear_rate = 100.0\n[[cell]]\nmodel = \"drop\"\nsurface_tension = 10.0\n";
+  CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4.0\nviscosity = 0.0012\n" + cell),
+                    Contains("test.toml:4: [units] viscosity") && Contains("looks like a value in Pa s") &&
+                        Contains("0.0012 Pa s = 1.2 mPa s"));
+  CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4e-6\nviscosity = 1.2\n" + cell),
+                    Contains("[units] radius") && Contains("give R in um"));
+  CHECK(parse("[units]\nsystem = \"physical\"\nradius = 4.0\nviscosity = 1.2\n" + cell).units.viscosity_mPas == 1.2);
+}
+
 TEST_CASE("Scene: the old key Ca_seed is refused with its new name", "[scene]") {
   CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa_seed = 0.05\n"), Contains("test.toml:3") && Contains("now called Ca_shen2018"));
   CHECK(parse("[[cell]]\nmodel = \"capsule\"\nCa_shen2018 = 0.05\n").cells[0].Ca == Approx(0.15));
