@@ -326,21 +326,21 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
   if (rank == 0) first = 0;
   MPI_Allreduce(&nlocal, &ncells, 1, MPI_INT, MPI_SUM, comm_);
   cells.first_global = first;
-  Points y_local(0, 3), n_local(0, 3), q_local(0, 3), own_local(0, 3);
+  Points y_local(0, 3), n_local(0, 3), q_local(0, 3);
+  std::vector<int> owner_local;                // the global cell of each upsampled source point
+  std::vector<double> c_local, area_local;     // per local cell: double-layer coefficient, area
   Points completion_local(0, 3);  // per rigid body: centroid, force, torque (three rows)
   {
-    std::vector<Points> ys, ns, qs, os, cs;
+    std::vector<Points> ys, ns, qs, cs;
     for (std::size_t i = 0; i < nc; ++i) {
       Points fq = quadrature::to_points(tq_.synthesize(sh::resample(f[i], d_.q_smooth)));
       if (bodies[i].rigid) fq.setZero();  // a rigid body carries no membrane load
       ys.push_back(cells.src[i].x);
       ns.push_back(cells.src[i].n);
       qs.push_back(quadrature::weighted(fq, cells.src[i].w));
-      Points o(cells.src[i].x.rows(), 3);
-      o.col(0).setConstant(first + int(i));
-      o.col(1).setConstant(cells.c[i]);
-      o.col(2) = cells.src[i].w;
-      os.push_back(o);
+      owner_local.insert(owner_local.end(), std::size_t(cells.src[i].x.rows()), first + int(i));
+      c_local.push_back(cells.c[i]);
+      area_local.push_back(cells.src[i].w.sum());
       if (bodies[i].rigid && (bodies[i].force.norm() > 0 || bodies[i].torque.norm() > 0)) {
         Points c(3, 3);
         c.row(0) = cells.centroid[i].transpose();
@@ -352,14 +352,14 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     y_local = stack_rows(ys);
     n_local = stack_rows(ns);
     q_local = stack_rows(qs);
-    own_local = stack_rows(os);
     completion_local = stack_rows(cs);
   }
   // wall images and smooth part (kernels that split their regular part)
   cells.split = kernel_.splits_regular_part();
   Points qi_all, qp_all;
   if (cells.split) {
-    std::vector<Points> yi, ni, qi, oi, yp, np, qp, op;
+    std::vector<Points> yi, ni, qi, yp, np, qp;
+    std::vector<int> oi, op;  // the global cell of each image-grid and order-p source point
     for (std::size_t i = 0; i < nc; ++i) {
       const quadrature::SurfaceSources& sq = cells.src[i];
       double dmin = INFINITY;
@@ -386,8 +386,8 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
       yp.push_back(cells.src_p[i].x);
       np.push_back(cells.src_p[i].n);
       qp.push_back(quadrature::weighted(fp, cells.src_p[i].w));
-      oi.push_back(Points::Constant(yi.back().rows(), 3, double(first + int(i))));
-      op.push_back(Points::Constant(yp.back().rows(), 3, double(first + int(i))));
+      oi.insert(oi.end(), std::size_t(yi.back().rows()), first + int(i));
+      op.insert(op.end(), std::size_t(yp.back().rows()), first + int(i));
     }
     cells.yi_all = allgather_rows(stack_rows(yi), comm_);
     cells.ni_all = allgather_rows(stack_rows(ni), comm_);
@@ -395,23 +395,21 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
     cells.np_all = allgather_rows(stack_rows(np), comm_);
     qi_all = allgather_rows(stack_rows(qi), comm_);
     qp_all = allgather_rows(stack_rows(qp), comm_);
-    const Points oi_all = allgather_rows(stack_rows(oi), comm_), op_all = allgather_rows(stack_rows(op), comm_);
-    for (Eigen::Index k = 0; k < oi_all.rows(); ++k) cells.owner_i.push_back(int(oi_all(k, 0)));
-    for (Eigen::Index k = 0; k < op_all.rows(); ++k) cells.owner_p.push_back(int(op_all(k, 0)));
+    cells.owner_i = allgather(oi, comm_);
+    cells.owner_p = allgather(op, comm_);
   }
   cells.y_all = allgather_rows(y_local, comm_);
   cells.n_all = allgather_rows(n_local, comm_);
   const Points q_all = allgather_rows(q_local, comm_);
-  const Points own_all = allgather_rows(own_local, comm_);
   const Points completion_all = allgather_rows(completion_local, comm_);
-  cells.owner_all.resize(own_all.rows());
-  cells.c_all.assign(ncells, 0.0);
+  // cells own contiguous blocks of global ids in rank order, so per-cell arrays gather in global order
+  cells.owner_all = allgather(owner_local, comm_);
+  cells.c_all = allgather(c_local, comm_);
+  const std::vector<double> area_all = allgather(area_local, comm_);
   cells.center_all.assign(ncells, Eigen::Vector3d::Zero());
   std::vector<int> count(ncells, 0);
-  for (Eigen::Index s = 0; s < own_all.rows(); ++s) {
-    cells.owner_all[s] = int(own_all(s, 0));
-    cells.c_all[cells.owner_all[s]] = own_all(s, 1);
-    cells.center_all[cells.owner_all[s]] += cells.y_all.row(s).transpose();
+  for (std::size_t s = 0; s < cells.owner_all.size(); ++s) {
+    cells.center_all[cells.owner_all[s]] += cells.y_all.row(Eigen::Index(s)).transpose();
     ++count[cells.owner_all[s]];
   }
   for (int j = 0; j < ncells; ++j) cells.center_all[j] /= std::max(count[j], 1);
@@ -425,8 +423,6 @@ std::vector<Points> VelocitySolver::solve(const std::vector<sh::ShVector>& x, co
       cells.x_all = allgather_coeffs(x, d_.p, comm_);
       cells.f_all = allgather_coeffs(fl, d_.p, comm_);
     }
-    std::vector<double> area_all(ncells, 0.0);
-    for (Eigen::Index s2 = 0; s2 < own_all.rows(); ++s2) area_all[cells.owner_all[s2]] += own_all(s2, 2);
     cells.near_zone_all.resize(ncells);
     for (int j = 0; j < ncells; ++j) cells.near_zone_all[j] = 4.0 * std::sqrt(area_all[j] / tq_.grid().size());
     std::vector<double> zero_local(nc);
