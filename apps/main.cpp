@@ -64,7 +64,8 @@ bool report_unused_petsc_options(bool root) {
   bool any = false;
   const auto& given = bics::app::petsc_options_given();
   for (PetscInt i = 0; i < n; ++i) {
-    if (std::find(given.begin(), given.end(), "-" + std::string(names[i])) == given.end()) continue;  // bics's own
+    const std::string name = std::string("-").append(names[i]);
+    if (std::find(given.begin(), given.end(), name) == given.end()) continue;  // bics's own
     any = true;
     if (root)
       std::fprintf(stderr, "bics: error: the PETSc option -%s was never used: misspelt, or for a solver this command did not need "
