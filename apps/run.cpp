@@ -230,6 +230,7 @@ int run(const Args& args) {
   const scene::Scene s = scene::load_scene(scene_path);  // validates; nothing written yet
   const auto definition = scene::definition(s);
   std::vector<std::string> changed;  // --from: the definition keys that differ and were allowed
+  std::vector<std::string> notes;    // printed with the resolved scene
   io::Checkpoint start;  // --from: read and checked before anything is written
   if (!from.empty()) {
     require(fs::is_regular_file(from), "--from: no checkpoint file '" + from + "'");
@@ -241,7 +242,7 @@ int run(const Args& args) {
                                                ", not before the scene's t_end; raise t_end");
   }
   if (!from.empty() && start.definition.empty()) {
-    changed.push_back("(none compared: the checkpoint was written by an earlier bics, without its run's definition)");
+    notes.push_back("the checkpoint was written by an earlier bics, without its run's definition: the scene could not be compared with it");
   } else if (!from.empty()) {
     // a new run from another run's state: its numerics may differ; the domain and the cells'
     // parameters (not their initial centers and axes, which the state replaces) only if allowed
@@ -271,7 +272,6 @@ int run(const Args& args) {
   // --resume: the newest checkpoint that reads back whole (a damaged one is passed over, and said
   // so), and the scene must define the same run
   io::Checkpoint resumed;
-  std::vector<std::string> notes;
   if (resume) {
     std::string why;
     for (auto it = ckpts.rbegin(); it != ckpts.rend(); ++it) {
