@@ -76,6 +76,7 @@ add_library(bics_core
   src/quadrature/near.cpp
   src/solver/krylov.cpp
   src/solver/velocity.cpp
+  src/solver/terms.cpp
   src/solver/model.cpp
   src/solver/simulation.cpp
   src/solver/semi_implicit.cpp

@@ -17,6 +17,7 @@ add_executable(bics_tests
   quadrature/test_near.cpp
   solver/test_velocity.cpp
   solver/test_krylov.cpp
+  solver/test_terms.cpp
   solver/test_drop.cpp
   solver/test_capsule.cpp
   solver/test_integrators.cpp

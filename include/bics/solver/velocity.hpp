@@ -9,7 +9,9 @@
 // smooth quadrature of the kernel's regular remainder (walls), if any; other cells: the whole kernel
 // by smooth quadrature on their upsampled grids, except for targets closer to another body than
 // four spacings of its upsampled grid, whose free-space part is evaluated near-singularly
-// (quadrature/near.hpp).
+// (quadrature/near.hpp). Each of these parts is an interaction term (src/solver/terms.hpp), and
+// the single-layer right-hand side and the double-layer operator are the same sum of the domain's
+// terms over different densities.
 //
 // Rigid particles (Power & Miranda 1987, completed double layer): the flow of particle r is a double
 // layer of density psi_r plus a Stokeslet and a rotlet at its centroid carrying its prescribed force F
@@ -34,6 +36,12 @@
 namespace bics::solver {
 
 using kernels::Points;
+namespace detail {
+enum class Layer;
+struct Cells;
+struct Density;
+class Term;
+}  // namespace detail
 
 /// Imposed flow: simple shear u_inf = rate * x * e_z (x: gradient, z: flow direction).
 struct ShearFlow {
@@ -88,18 +96,19 @@ class VelocitySolver {
   MPI_Comm comm() const { return comm_; }
 
  private:
-  struct Cells;
-  // y += the double-layer part of the operator for densities u (grid values, local cells)
-  void apply_double_layer(const Cells& cells, const std::vector<Points>& u, std::vector<Points>& out) const;
-  void add_wall_part(const Cells& cells, std::size_t i, const Points& xt, const Points& qi_all, const Points& qp_all,
-                     bool double_layer, Points& acc) const;
-  Eigen::RowVector3d shift(const Cells& cells, int gi, int gj) const;
+  // the solve's cells and sources on the grids the terms need
+  detail::Cells make_cells(const std::vector<sh::ShVector>& x, const std::vector<sh::ShVector>& f,
+                           const std::vector<Body>& bodies) const;
+  // one layer's density (order-p coefficients and grid values of this rank's cells, each cell's
+  // source scale) on every grid the terms need
+  detail::Density density(const detail::Cells& cells, detail::Layer layer, std::vector<sh::ShVector> coeffs,
+                          const std::vector<Points>& on_p, const std::vector<double>& scale) const;
+  // the layer potential at this rank's cells' order-p points: the sum of the terms
+  std::vector<Points> layer_potential(const detail::Cells& cells, const detail::Density& density) const;
   // the operator of the second-kind system on this rank's unknowns
-  void apply(const Cells& cells, const double* in, double* out) const;
-  // the near field of global cell gj, made on first use
-  const quadrature::NearField& near_field(const Cells& cells, int gj) const;
+  void apply(const detail::Cells& cells, const double* in, double* out) const;
   // the L2 projection of a density on cell i onto rigid motions, at its grid points
-  Points rigid_projection(const Cells& cells, std::size_t i, const Points& psi) const;
+  Points rigid_projection(const detail::Cells& cells, std::size_t i, const Points& psi) const;
 
   const kernels::Kernel& kernel_;
   ShearFlow flow_;
@@ -107,6 +116,7 @@ class VelocitySolver {
   MPI_Comm comm_;
   sh::ShTransform tp_, tq_, tnear_, tw_;  // tw_: the smooth wall part's grid (order q_wall)
   quadrature::SingularQuadrature singular_;
+  std::vector<std::unique_ptr<detail::Term>> terms_;  // the domain's interaction terms (solver/terms.hpp)
   int iterations_ = 0, near_targets_ = 0;
   std::unique_ptr<GmresSolver> gmres_;  // made on the first solve that needs it
 };
