@@ -138,3 +138,8 @@ foreach(c unbounded periodic rigid skalak mean-rule volume-correction)
            ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${c})
   set_tests_properties("cases:pair-short-${c}" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" LABELS cli)
 endforeach()
+
+# The Python readers (python/bics) against what bics writes: pytest on python/tests.
+add_test(NAME python:readers COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python:readers PROPERTIES ENVIRONMENT "${BICS_TEST_ENV};BICS=$<TARGET_FILE:bics>" LABELS "cli;python")
