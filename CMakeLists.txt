@@ -97,6 +97,8 @@ add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp ap
                apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/accuracy_green.cpp apps/accuracy_drag.cpp apps/accuracy_wall_grid.cpp apps/green.cpp apps/pair.cpp apps/probe.cpp
                apps/check.cpp apps/run.cpp apps/help.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings nlohmann_json::nlohmann_json)
+# bics study runs the Python study tool of this source tree (python/bics/study.py)
+target_compile_definitions(bics PRIVATE BICS_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
 
 if(BICS_BUILD_TESTS)
   enable_testing()

@@ -14,9 +14,12 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <unistd.h>
+#include <vector>
 
 #include "bics/util/error.hpp"
 #include "bics/util/petsc_env.hpp"
@@ -40,6 +43,8 @@ const char* usage =
     "                           each cell's velocity, from some cells' loads only (CSV)\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule, green, drag, wall-grid\n"
+    "  study SCENE --vary KEY=V1,V2,... --observe OBS[,...] [-o DIR] [--jobs N]\n"
+    "                           convergence ladders of a scene: value, error, observed order, cost (CSV, figure)\n"
     "  green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--gap W] [--regular] [--stress]\n"
     "        [--exact|--fast [--tol T]] [--periodic Ly,Lz]\n"
     "                           print the domain's Green's function (3x3)\n"
@@ -75,7 +80,31 @@ bool report_unused_petsc_options(bool root) {
   return any;
 }
 
+// bics study: the convergence-ladder tool, python/bics/study.py, run in place of this process
+// (before PETSc starts: each of its runs is a bics run of its own). Returns only on failure.
+int exec_study(int argc, char** argv) {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) {
+    std::fprintf(stderr, "bics study: error: cannot find the bics binary itself (/proc/self/exe)\n");
+    return 1;
+  }
+  self[n] = '\0';
+  std::string path = BICS_PYTHON_DIR;
+  if (const char* old = std::getenv("PYTHONPATH"); old && *old) path += std::string(":") + old;
+  setenv("PYTHONPATH", path.c_str(), 1);
+  setenv("BICS", self, 1);
+  std::vector<char*> args = {const_cast<char*>("python3"), const_cast<char*>("-m"), const_cast<char*>("bics.study")};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  execv("/usr/bin/python3", args.data());
+  std::fprintf(stderr, "bics study: error: cannot run /usr/bin/python3 (install python3, python3-numpy and python3-matplotlib: "
+                       "bash scripts/setup.sh)\n");
+  return 1;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "study") return exec_study(argc, argv);
   bics::PetscEnvironment env(&argc, &argv, usage);
   if (env.status() != 0) return 1;
   // `bics ... | head` should end quietly, as any command-line tool does, not in PETSc's handler

@@ -1,0 +1,82 @@
+"""bics study: a time-step ladder with a known order, reuse of finished runs, and refusals before any run."""
+import os
+import subprocess
+
+import pytest
+
+SCENE = """
+[[cell]]
+model = "capsule"
+law = "neo-hookean"
+Ca = 0.2
+
+[numerics]
+p = 4
+integrator = "heun"
+dt = 0.04
+t_end = 0.4
+
+[output]
+every = 0.1
+surfaces = false
+"""
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def study(bics_binary, *args):
+    return subprocess.run([bics_binary, "study", *args], env=ENV, capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def scene(tmp_path_factory):
+    p = tmp_path_factory.mktemp("study") / "capsule.toml"
+    p.write_text(SCENE)
+    return p
+
+
+def read_csv(path):
+    with open(path) as f:
+        head, *rows = [line.strip().split(",") for line in f if line.strip()]
+    return [dict(zip(head, r)) for r in rows]
+
+
+def test_heun_ladder_is_second_order(bics_binary, scene, tmp_path):
+    out = tmp_path / "s"
+    r = study(bics_binary, str(scene), "--vary", "numerics.dt=0.04,0.02,0.01,0.005", "--observe", "cell1_D@t=0.4", "-o", str(out),
+              "--jobs", "2")
+    assert r.returncode == 0, r.stderr
+    rows = read_csv(out / "study.csv")
+    assert [x["param"] for x in rows] == [f"numerics.dt={d}" for d in ("0.04", "0.02", "0.01", "0.005")]
+    assert float(rows[-1]["error"]) == 0.0
+    orders = read_csv(out / "study-orders.csv")
+    assert len(orders) == 2
+    for o in orders:
+        assert 1.8 < float(o["observed_order"]) < 2.2  # Heun's method
+    # the Richardson estimates from (0.04, 0.02, 0.01) and from (0.02, 0.01, 0.005) agree far better
+    # than the two finest runs do
+    v = {x["param"]: float(x["value"]) for x in rows}
+    e1, e2 = (float(o["richardson_estimate"]) for o in orders)
+    assert abs(e1 - e2) < 0.05 * abs(v["numerics.dt=0.01"] - v["numerics.dt=0.005"])
+    assert (out / "study.png").exists()
+    # run again: every run is reused, nothing rewritten
+    summary = out / "numerics.dt=0.02" / "run" / "summary.json"
+    before = summary.stat().st_mtime_ns
+    r = study(bics_binary, str(scene), "--vary", "numerics.dt=0.04,0.02,0.01,0.005", "--observe", "cell1_D@t=0.4", "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    assert summary.stat().st_mtime_ns == before
+
+
+@pytest.mark.parametrize("vary,observe,message", [
+    ("numerics.p=1,4", "cell1_D@t=0.4", "does not pass bics check"),
+    ("numerics.dt=0.04,0.02", "cell1_D@t=0.9", "the scene ends at t_end = 0.4"),
+    ("numerics.dt=0.04,0.02", "cell2_D@t=0.1", "the scene has 1 cells"),
+    ("numerics.dt=0.04,0.02", "dZ@end", "needs a scene of two cells"),
+    ("numerics.dt=0.04,0.02", "cell1_Q@end", "not a diagnostics.csv column"),
+    ("numerics.dt=0.04,0.02", "cell1_D@t0.1", "not COL@t=T"),
+    ("numerics.dt=0.04", "cell1_D@end", "two values or more"),
+    ("p=4,6", "cell1_D@end", "give the table too"),
+])
+def test_refused_before_any_run(bics_binary, scene, tmp_path, vary, observe, message):
+    r = study(bics_binary, str(scene), "--vary", vary, "--observe", observe, "-o", str(tmp_path / "s"))
+    assert r.returncode == 1 and message in r.stderr, r.stderr
+    assert not list((tmp_path).rglob("diagnostics.csv"))
