@@ -45,6 +45,8 @@ const char* usage =
     "                           quadrature, capsule, green, drag, wall-grid\n"
     "  study SCENE --vary KEY=V1,V2,... --observe OBS[,...] [-o DIR] [--jobs N]\n"
     "                           convergence ladders of a scene: value, error, observed order, cost (CSV, figure)\n"
+    "  compare --run DIR --hemocell OUTPUTDIR --walls Z0,Z1 --R R --shear-rate G | --csv FILE [-o DIR]\n"
+    "                           an LBM result next to a bics run: differences (CSV, Markdown), figure\n"
     "  green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--gap W] [--regular] [--stress]\n"
     "        [--exact|--fast [--tol T]] [--periodic Ly,Lz]\n"
     "                           print the domain's Green's function (3x3)\n"
@@ -80,13 +82,14 @@ bool report_unused_petsc_options(bool root) {
   return any;
 }
 
-// bics study: the convergence-ladder tool, python/bics/study.py, run in place of this process
-// (before PETSc starts: each of its runs is a bics run of its own). Returns only on failure.
-int exec_study(int argc, char** argv) {
+// bics study and bics compare: the Python tools python/bics/study.py and compare.py, run in place
+// of this process (before PETSc starts: each run a study makes is a bics run of its own). Returns
+// only on failure.
+int exec_python_tool(const std::string& tool, int argc, char** argv) {
   char self[4096];
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
   if (n <= 0) {
-    std::fprintf(stderr, "bics study: error: cannot find the bics binary itself (/proc/self/exe)\n");
+    std::fprintf(stderr, "bics %s: error: cannot find the bics binary itself (/proc/self/exe)\n", tool.c_str());
     return 1;
   }
   self[n] = '\0';
@@ -94,17 +97,19 @@ int exec_study(int argc, char** argv) {
   if (const char* old = std::getenv("PYTHONPATH"); old && *old) path += std::string(":") + old;
   setenv("PYTHONPATH", path.c_str(), 1);
   setenv("BICS", self, 1);
-  std::vector<char*> args = {const_cast<char*>("python3"), const_cast<char*>("-m"), const_cast<char*>("bics.study")};
+  const std::string module = "bics." + tool;
+  std::vector<char*> args = {const_cast<char*>("python3"), const_cast<char*>("-m"), const_cast<char*>(module.c_str())};
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
   execv("/usr/bin/python3", args.data());
-  std::fprintf(stderr, "bics study: error: cannot run /usr/bin/python3 (install python3, python3-numpy and python3-matplotlib: "
-                       "bash scripts/setup.sh)\n");
+  std::fprintf(stderr, "bics %s: error: cannot run /usr/bin/python3 (install python3, python3-numpy, python3-h5py and "
+                       "python3-matplotlib: bash scripts/setup.sh)\n", tool.c_str());
   return 1;
 }
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::string(argv[1]) == "study") return exec_study(argc, argv);
+  if (argc > 1 && (std::string(argv[1]) == "study" || std::string(argv[1]) == "compare"))
+    return exec_python_tool(argv[1], argc, argv);
   bics::PetscEnvironment env(&argc, &argv, usage);
   if (env.status() != 0) return 1;
   // `bics ... | head` should end quietly, as any command-line tool does, not in PETSc's handler

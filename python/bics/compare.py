@@ -1,0 +1,172 @@
+"""bics compare: LBM results next to a bics run of the matching scene.
+
+    bics compare --run DIR (--hemocell OUTPUTDIR --walls Z0,Z1 --R R --shear-rate G
+                            [--upper-wall +x|-x] [--box LX,LY] | --csv FILE [--length-unit L] [--time-unit T])
+                            [--label NAME] [-o DIR]
+
+Reads the LBM cells (python/bics/lbm.py) in bics's units and axes, pairs each with the bics cell
+nearest it at the start, and compares at the LBM's output times (bics's diagnostics interpolated
+in time, within the bics run's span): the position across the gap x, the displacements along the
+vorticity y - y(0) and along the flow z - z(0) (the origins of the two codes' boxes differ), and D
+and the inclination where the LBM surfaces were written. Writes DIR/compare.csv (t, cell,
+quantity, lbm, bics, difference), DIR/compare.md (per quantity the largest and the last
+difference) and DIR/compare.png.
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+
+from . import lbm
+from .errors import FormatError
+from .run import read_run
+
+QUANTITIES = ("x", "y - y0", "z - z0", "D", "angle")
+
+
+def lbm_cells(a):
+    if a.hemocell:
+        walls = _pair(a.walls, "--walls")
+        box = _pair(a.box, "--box") if a.box else None
+        s = lbm.read_hemocell(a.hemocell, a.cell_type, a.dt)
+        traj = lbm.to_bics(s, walls, a.R, a.shear_rate, a.upper_wall, box)
+        Q = lbm.axes_to_bics(a.upper_wall)
+        for it_index, it in enumerate(s.iterations):  # D and the inclination where surfaces were written
+            try:
+                cells = lbm.read_surfaces(a.hemocell, int(it), a.cell_type)
+            except FormatError:
+                continue
+            if len(cells) != len(traj):
+                continue
+            for cid, d in traj.items():  # surfaces to series cells by their centroid
+                cx = np.array([d["x"][it_index]])
+                best = None
+                for pos, tri in cells:
+                    V, _, cen, M = lbm.mesh_moments(pos, tri)
+                    dist = abs((cen[2] - 0.5 * sum(walls)) / a.R - cx[0])  # across the gap, in bics's units
+                    if best is None or dist < best[0]:
+                        best = (dist, lbm.taylor_deformation(Q @ M @ Q.T, V))
+                d.setdefault("D", np.full(len(d["t"]), np.nan))[it_index] = best[1][0]
+                d.setdefault("angle", np.full(len(d["t"]), np.nan))[it_index] = best[1][1]
+        return traj
+    if a.csv:
+        return lbm.read_trajectories(a.csv, a.length_unit, a.time_unit)
+    raise ValueError("give --hemocell or --csv")
+
+
+def _pair(text, name):
+    try:
+        u, v = (float(x) for x in text.split(","))
+        return u, v
+    except (ValueError, AttributeError):
+        raise FormatError(f"{name} takes two comma-separated numbers (got '{text}')") from None
+
+
+def compare(traj, run):
+    """Rows (t, lbm cell, quantity, lbm value, bics value) at the LBM times within the run's span."""
+    diag = run.diagnostics
+    n = run.cells
+    if n != len(traj):
+        raise FormatError(f"{run.path}: the bics run has {n} cells, the LBM result {len(traj)}")
+    # each LBM cell paired with the bics cell nearest it across the gap at the start
+    free = list(range(1, n + 1))
+    pairs = {}
+    for cid, d in traj.items():
+        j = min(free, key=lambda j: abs(d["x"][0] - run.cell(j)["x"][0]))
+        free.remove(j)
+        pairs[cid] = j
+    rows = []
+    t_end = diag["t"][-1]
+    for cid, d in traj.items():
+        c = run.cell(pairs[cid])
+        t = d["t"]
+        keep = t <= t_end + 1e-9
+        b = {"x": np.interp(t[keep], c["t"], c["x"]),
+             "y - y0": np.interp(t[keep], c["t"], c["y"]) - c["y"][0],
+             "z - z0": np.interp(t[keep], c["t"], c["z"]) - c["z"][0]}
+        l_ = {"x": d["x"][keep], "y - y0": d["y"][keep] - d["y"][0], "z - z0": d["z"][keep] - d["z"][0]}
+        if "D" in d and "D" in c:
+            b["D"], l_["D"] = np.interp(t[keep], c["t"], c["D"]), d["D"][keep]
+            b["angle"], l_["angle"] = np.interp(t[keep], c["t"], c["angle"]), d["angle"][keep]
+        for q in QUANTITIES:
+            if q not in b:
+                continue
+            for k, tk in enumerate(t[keep]):
+                if math.isfinite(l_[q][k]):
+                    rows.append((tk, cid, pairs[cid], q, float(l_[q][k]), float(b[q][k])))
+    if not rows:
+        raise FormatError(f"{run.path}: no LBM time lies within the bics run (it ends at t = {t_end:g})")
+    return rows
+
+
+def write(rows, out, label):
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "compare.csv"), "w") as f:
+        f.write("t,lbm_cell,bics_cell,quantity,lbm,bics,difference\n")
+        for t, cid, j, q, lv, bv in rows:
+            f.write(f"{t:.6g},{cid},{j},{q},{lv:.8g},{bv:.8g},{bv - lv:.3e}\n")
+    lines = [f"| quantity | cell ({label}, bics) | largest difference | at t | last difference | at t |", "|---|---|---|---|---|---|"]
+    for q in QUANTITIES:
+        for cid in sorted({r[1] for r in rows}):
+            sel = [r for r in rows if r[3] == q and r[1] == cid]
+            if not sel:
+                continue
+            big = max(sel, key=lambda r: abs(r[5] - r[4]))
+            last = max(sel, key=lambda r: r[0])
+            lines.append(f"| {q} | {cid}, {sel[0][2]} | {big[5] - big[4]:+.4g} | {big[0]:.3g} | {last[5] - last[4]:+.4g} | {last[0]:.3g} |")
+    with open(os.path.join(out, "compare.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    qs = [q for q in QUANTITIES if any(r[3] == q for r in rows)]
+    fig, axes = plt.subplots(len(qs), 1, figsize=(6, 2.2 * len(qs)), sharex=True, squeeze=False)
+    for ax, q in zip(axes[:, 0], qs):
+        for cid in sorted({r[1] for r in rows}):
+            sel = sorted((r for r in rows if r[3] == q and r[1] == cid), key=lambda r: r[0])
+            ax.plot([r[0] for r in sel], [r[4] for r in sel], "o", ms=3, label=f"{label} cell {cid}")
+            ax.plot([r[0] for r in sel], [r[5] for r in sel], "-", label=f"bics cell {sel[0][2]}")
+        ax.set_ylabel(q)
+    axes[-1, 0].set_xlabel("strain units")
+    axes[0, 0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "compare.png"), dpi=110)
+    plt.close(fig)
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="bics compare", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--run", required=True, help="the bics run directory of the matching scene")
+    src = ap.add_mutually_exclusive_group(required=True)
+    src.add_argument("--hemocell", help="a HemoCell output directory (csv/ and hdf5/ below it)")
+    src.add_argument("--csv", help="a plain trajectory CSV t,cell,x,y,z[,D,angle] in bics's axes")
+    ap.add_argument("--walls", help="HemoCell: z0,z1 of the walls, in its length unit")
+    ap.add_argument("--R", type=float, help="HemoCell: bics's length unit in its length unit")
+    ap.add_argument("--shear-rate", type=float, help="HemoCell: the shear rate in 1/s")
+    ap.add_argument("--upper-wall", default="-x", choices=("+x", "-x"))
+    ap.add_argument("--box", default=None)
+    ap.add_argument("--cell-type", default="RBC")
+    ap.add_argument("--dt", type=float, default=None)
+    ap.add_argument("--length-unit", type=float, default=1.0, help="CSV: R in its length unit")
+    ap.add_argument("--time-unit", type=float, default=1.0, help="CSV: 1/shear_rate in its time unit")
+    ap.add_argument("--label", default="LBM")
+    ap.add_argument("-o", "--out", default="out/compare")
+    a = ap.parse_args(argv)
+    if a.hemocell and (a.walls is None or a.R is None or a.shear_rate is None):
+        ap.error("--hemocell needs --walls, --R and --shear-rate")
+    try:
+        rows = compare(lbm_cells(a), read_run(a.run))
+        print(write(rows, a.out, a.label))
+    except FormatError as e:
+        print(f"bics compare: error: {e}", file=sys.stderr)
+        return 1
+    print(f"wrote {a.out}/compare.csv, compare.md and compare.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

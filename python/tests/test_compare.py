@@ -1,0 +1,89 @@
+"""bics compare: trajectories written from a bics run compare with it to round-off, a shift shows as itself."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import bics
+from bics import compare
+
+SCENE = """
+[[cell]]
+model = "capsule"
+law = "neo-hookean"
+Ca = 0.2
+center = [0.0, 0.0, -1.3]
+
+[[cell]]
+model = "capsule"
+law = "neo-hookean"
+Ca = 0.2
+center = [0.3, 0.0, 1.3]
+
+[numerics]
+p = 4
+dt = 0.01
+t_end = 0.5
+
+[output]
+every = 0.05
+surfaces = false
+"""
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory, bics_binary):
+    d = tmp_path_factory.mktemp("cmp")
+    (d / "scene.toml").write_text(SCENE)
+    r = subprocess.run([bics_binary, "run", str(d / "scene.toml"), "-o", str(d / "run")], env=ENV, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return d / "run"
+
+
+def write_csv(path, run, shift=0.0, L=2.0, T=0.5, every=2):
+    """The run's own cells as a plain trajectory CSV in other units (lengths x L, times x T), every
+    second row, cell 2's x shifted by shift (in R)."""
+    with open(path, "w") as f:
+        f.write("t,cell,x,y,z,D,angle\n")
+        t = run.diagnostics["t"]
+        for k in range(0, len(t), every):
+            for i in (1, 2):
+                c = run.cell(i)
+                x = c["x"][k] + (shift if i == 2 else 0.0)
+                f.write(f"{t[k] * T!r},{i},{x * L!r},{c['y'][k] * L!r},{c['z'][k] * L!r},{c['D'][k]!r},{c['angle'][k]!r}\n")
+
+
+def test_own_trajectories_compare_to_round_off(run_dir, tmp_path):
+    run = bics.read_run(str(run_dir))
+    write_csv(tmp_path / "t.csv", run)
+    r = compare.main(["--run", str(run_dir), "--csv", str(tmp_path / "t.csv"), "--length-unit", "2", "--time-unit", "0.5",
+                      "-o", str(tmp_path / "out")])
+    assert r == 0
+    rows = compare.compare(bics.lbm.read_trajectories(str(tmp_path / "t.csv"), 2.0, 0.5), run)
+    assert {r[3] for r in rows} == set(compare.QUANTITIES)
+    assert max(abs(r[5] - r[4]) for r in rows) < 1e-12
+    assert len({r[0] for r in rows}) == 6  # every second of 11 output times
+    for f in ("compare.csv", "compare.md", "compare.png"):
+        assert (tmp_path / "out" / f).exists()
+
+
+def test_a_shift_shows_as_itself(run_dir, tmp_path):
+    run = bics.read_run(str(run_dir))
+    write_csv(tmp_path / "t.csv", run, shift=0.01)
+    rows = compare.compare(bics.lbm.read_trajectories(str(tmp_path / "t.csv"), 2.0, 0.5), run)
+    dx2 = [r[5] - r[4] for r in rows if r[3] == "x" and r[1] == 2]
+    np.testing.assert_allclose(dx2, -0.01, atol=1e-12)
+    assert max(abs(r[5] - r[4]) for r in rows if not (r[3] == "x" and r[1] == 2)) < 1e-12
+    # the cells are paired by their position across the gap, whatever their order in the file
+    assert {(r[1], r[2]) for r in rows} == {(1, 1), (2, 2)}
+
+
+def test_refusals(run_dir, tmp_path):
+    p = tmp_path / "one.csv"
+    p.write_text("t,cell,x,y,z\n0,1,0,0,0\n0.1,1,0,0,0.1\n")
+    assert compare.main(["--run", str(run_dir), "--csv", str(p), "-o", str(tmp_path / "o")]) == 1
+    p.write_text("t,cell,x,y,z\n5,1,0,0,0\n6,1,0,0,0\n5,2,0,0,0\n6,2,0,0,0\n")
+    with pytest.raises(bics.FormatError, match="no LBM time lies within"):
+        compare.compare(bics.lbm.read_trajectories(str(p)), bics.read_run(str(run_dir)))
