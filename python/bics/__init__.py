@@ -6,6 +6,7 @@
     run.frames()                                # the saved surfaces: [(t, [points of each cell])]
     c = bics.read_checkpoint(run.checkpoints[-1])   # verified against its checksum
     study = bics.read_pair_study("out/pair")    # pair.csv and each gap's orbit
+    s = bics.Scene.load("data/scenes/default.toml").set("cell.Ca", 0.3); s.write("ca03.toml")
 
 Every reader checks what it reads and raises bics.FormatError naming the file and the problem.
 """
@@ -13,5 +14,6 @@ from .checkpoint import Checkpoint, read_checkpoint
 from .errors import FormatError
 from .pair import PairStudy, read_pair_study
 from .run import Run, read_run
+from .scene import Scene
 
-__all__ = ["Checkpoint", "FormatError", "PairStudy", "Run", "read_checkpoint", "read_pair_study", "read_run"]
+__all__ = ["Checkpoint", "FormatError", "PairStudy", "Run", "read_checkpoint", "read_pair_study", "read_run", "Scene"]

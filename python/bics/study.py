@@ -35,6 +35,7 @@ import tomllib
 import numpy as np
 
 from .errors import FormatError
+from .scene import Scene, value_text
 from .table import read_columns
 
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -70,57 +71,6 @@ def parse_values(text):
         except tomllib.TOMLDecodeError:
             vals.append(v)  # a bare word: a string (law = skalak)
     return vals
-
-
-def set_key(scene, key, value):
-    """Sets KEY (table.key, cell.key for every cell, cellN.key for one) in a parsed scene."""
-    if "." not in key:
-        raise StudyError(f"--vary {key}: give the table too, as in numerics.p or cell.Ca")
-    table, name = key.split(".", 1)
-    m = re.fullmatch(r"cell([0-9]*)", table)
-    if m:
-        cells = scene.get("cell", [])
-        if not cells:
-            raise StudyError(f"--vary {key}: the scene has no [[cell]]")
-        if m.group(1):
-            i = int(m.group(1))
-            if not 1 <= i <= len(cells):
-                raise StudyError(f"--vary {key}: the scene has {len(cells)} cells (cell1 ... cell{len(cells)})")
-            cells[i - 1][name] = value
-        else:
-            for c in cells:
-                c[name] = value
-    else:
-        scene.setdefault(table, {})[name] = value
-
-
-def _toml_value(v):
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, (int, float)):
-        return repr(v)
-    if isinstance(v, str):
-        return json.dumps(v)
-    if isinstance(v, list):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
-    raise StudyError(f"cannot write {v!r} into a scene")
-
-
-def write_toml(scene):
-    lines = []
-    for table, body in scene.items():
-        if isinstance(body, list):
-            for item in body:
-                lines.append(f"[[{table}]]")
-                lines += [f"{k} = {_toml_value(v)}" for k, v in item.items()]
-                lines.append("")
-        elif isinstance(body, dict):
-            lines.append(f"[{table}]")
-            lines += [f"{k} = {_toml_value(v)}" for k, v in body.items()]
-            lines.append("")
-        else:
-            raise StudyError(f"the scene's top-level key {table} is not a table")
-    return "\n".join(lines)
 
 
 # --- observables ------------------------------------------------------------------------------------
@@ -159,7 +109,7 @@ _COLUMN = re.compile(r"^(t|step|dt|gmres_iterations|dX|dY|dZ|gap|cell(?P<i>[0-9]
 def check_column(col, scene, name):
     """The diagnostics.csv columns a run of this scene writes (docs/user-guide.md)."""
     m = _COLUMN.match(col)
-    cells = len(scene.get("cell", []))
+    cells = len(scene.cells)
     if not m:
         raise StudyError(f"--observe {col}: not a diagnostics.csv column (t, step, dt, gmres_iterations, cellI_x ... "
                          "cellI_D, cellI_angle, cellI_volume_error, cellI_Sxx, and with two cells dX, dY, dZ, gap)")
@@ -258,12 +208,9 @@ def study(a):
     if a.jobs < 1 or a.ranks < 1:
         raise StudyError("--jobs and --ranks must be at least 1")
     try:
-        with open(a.scene, "rb") as f:
-            base = tomllib.load(f)
-    except OSError as e:
-        raise StudyError(f"{a.scene}: cannot read it ({e.strerror})") from None
-    except tomllib.TOMLDecodeError as e:
-        raise StudyError(f"{a.scene}: not TOML ({e}); `bics check {a.scene}` says more") from None
+        base = Scene.load(a.scene)
+    except FormatError as e:
+        raise StudyError(str(e)) from None
     observables = [parse_observable(o) for group in a.observe for o in re.split(r",(?![^()]*\))", group)]
     ladders = []
     for v in a.vary:
@@ -280,10 +227,12 @@ def study(a):
     cases = []
     for key, vals in ladders:
         for v in vals:
-            scene = json.loads(json.dumps(base))
-            set_key(scene, key, v)
-            name = f"{key}={_toml_value(v).replace(' ', '')}"
-            cases.append((key, v, name, write_toml(scene), scene))
+            try:
+                scene = base.copy().set(key, v)
+            except FormatError as e:
+                raise StudyError(f"--vary {e}") from None
+            name = f"{key}={value_text(v).replace(' ', '')}"
+            cases.append((key, v, name, scene.text(), scene))
     # every scene checked before anything runs, and every observable's times within every run
     for key, v, name, text, scene in cases:
         d = os.path.join(out, re.sub(r"[^A-Za-z0-9_.=,+-]", "_", name))
@@ -296,7 +245,7 @@ def study(a):
         r = subprocess.run([bics, "check", path, "-o", os.path.join(d, "run")], env=ENV, capture_output=True, text=True)
         if r.returncode != 0:
             raise StudyError(f"{name}: the scene does not pass bics check:\n{r.stderr.strip()}")
-        t_end = scene.get("numerics", {}).get("t_end")
+        t_end = scene.get("numerics.t_end")
         for obs in observables:
             check_column(obs[0], scene, name)
             if t_end is not None and latest_time(obs) > t_end + 1e-9:
