@@ -65,22 +65,38 @@ bool has_stresslets(const scene::Scene& s) {
   return st;
 }
 
+// The units of the outputs: R, 1/shear_rate, shear_rate R and mu shear_rate R^3 (the stresslet),
+// or with [output] units = "physical" um, s, um/s and Pa um^3, named in the columns' suffixes.
+struct OutputUnits {
+  double length = 1, time = 1, velocity = 1, stresslet = 1;
+  std::string l, t, v, s;  // column suffixes ("" in reduced units)
+  explicit OutputUnits(const scene::Scene& sc) {
+    if (sc.output.units != "physical") return;
+    const double R = sc.units.radius_um, rate = sc.units.shear_rate_per_s, mu = sc.units.viscosity_mPas * 1e-3;
+    length = R, time = 1.0 / rate, velocity = R * rate, stresslet = mu * rate * R * R * R;
+    l = "_um", t = "_s", v = "_um_per_s", s = "_Pa_um3";
+  }
+};
+
 std::string csv_header(const scene::Scene& s) {
+  const OutputUnits u(s);
   const std::size_t ncells = s.cells.size();
-  std::string h = "t,step,dt,gmres_iterations";
-  for (std::size_t i = 1; i <= ncells; ++i)
-    for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "D", "angle", "volume_error", "area_error"})
-      h += ",cell" + std::to_string(i) + "_" + q;
+  std::string h = "t" + u.t + ",step,dt" + u.t + ",gmres_iterations";
+  for (std::size_t i = 1; i <= ncells; ++i) {
+    const std::string c = ",cell" + std::to_string(i) + "_";
+    h += c + "x" + u.l + c + "y" + u.l + c + "z" + u.l + c + "vx" + u.v + c + "vy" + u.v + c + "vz" + u.v + c + "D" + c + "angle" +
+         c + "volume_error" + c + "area_error";
+  }
   if (has_stresslets(s))
-    for (std::size_t i = 1; i <= ncells; ++i) h += ",cell" + std::to_string(i) + "_Sxx,cell" + std::to_string(i) + "_Sxz";
-  if (ncells == 2) h += ",dX,dY,dZ,gap";
+    for (std::size_t i = 1; i <= ncells; ++i) h += ",cell" + std::to_string(i) + "_Sxx" + u.s + ",cell" + std::to_string(i) + "_Sxz" + u.s;
+  if (ncells == 2) h += ",dX" + u.l + ",dY" + u.l + ",dZ" + u.l + ",gap" + u.l;
   return h;
 }
 
 // The header and rows of diagnostics.csv up to time t (a resumed run's checkpoint): the header must
 // be this scene's, every row whole. Only the last line may be cut short (a run killed while writing
 // it, after its last checkpoint); it is dropped.
-std::vector<std::string> rows_until(const fs::path& csv, double t, const std::string& header) {
+std::vector<std::string> rows_until(const fs::path& csv, double t, const std::string& header) {  // t in the csv's unit
   std::ifstream in(csv);
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
@@ -158,6 +174,8 @@ nlohmann::ordered_json units_json(const scene::Scene& s) {
     u["SI"] = {{"R_m", R}, {"time_s", 1.0 / rate}, {"velocity_m_per_s", rate * R}, {"stress_Pa", mu * rate},
                {"tension_N_per_m", mu * rate * R}};
   }
+  u["diagnostics_and_surfaces"] = s.output.units == "physical" ? "um, s, um/s, Pa um^3 (the columns' suffixes name them)"
+                                                               : "R, 1/shear_rate, shear_rate R, mu shear_rate R^3";
   return u;
 }
 
@@ -304,7 +322,7 @@ int run(const Args& args) {
   // --resume: the diagnostics rows up to the checkpoint's time, checked before anything is written
   const fs::path csv = dir / "diagnostics.csv";
   std::vector<std::string> keep;
-  if (resume && fs::exists(csv)) keep = rows_until(csv, resumed.time, csv_header(s));
+  if (resume && fs::exists(csv)) keep = rows_until(csv, resumed.time * OutputUnits(s).time, csv_header(s));
   if (!from.empty())
     require(fs::weakly_canonical(fs::absolute(from).parent_path()) != fs::weakly_canonical(fs::absolute(dir)),
             "--from: the checkpoint lies in the output directory " + out_dir + "; continue that run with --resume, or write the new one elsewhere with -o");
@@ -403,6 +421,7 @@ int run(const Args& args) {
   auto gmres_iterations = [&] {
     return sim.semi_implicit() ? sim.semi_implicit()->last_iterations() : rm.model->last_iterations();
   };
+  const OutputUnits ou(s);
   auto write_row = [&](const std::vector<CellRow>& now, const std::vector<CellRow>& before, double dt_last) {
     // two cells: the smallest distance between their surfaces (nearest images in a periodic box)
     double gap = 0.0;
@@ -416,22 +435,23 @@ int run(const Args& args) {
       }
     }
     if (rank != 0) return;
-    out << sim.time() << "," << sim.steps() << "," << dt_last << "," << gmres_iterations();
+    const double L = ou.length, T = ou.time, V = ou.velocity;
+    out << sim.time() * T << "," << sim.steps() << "," << dt_last * T << "," << gmres_iterations();
     for (std::size_t i = 0; i < now.size(); ++i) {
       const CellRow& r = now[i];
       const double h = dt_last > 0 ? dt_last : 1.0;
       const double vx = before.empty() ? 0.0 : (r.x - before[i].x) / h, vy = before.empty() ? 0.0 : (r.y - before[i].y) / h,
                    vz = before.empty() ? 0.0 : (r.z - before[i].z) / h;
-      out << "," << r.x << "," << r.y << "," << r.z << "," << vx << "," << vy << "," << vz << "," << r.D << "," << r.angle
-          << "," << r.dV << "," << r.dA;
+      out << "," << r.x * L << "," << r.y * L << "," << r.z * L << "," << vx * V << "," << vy * V << "," << vz * V << "," << r.D
+          << "," << r.angle << "," << r.dV << "," << r.dA;
     }
     if (stresslets)
-      for (const CellRow& r : now) out << "," << r.Sxx << "," << r.Sxz;
+      for (const CellRow& r : now) out << "," << r.Sxx * ou.stresslet << "," << r.Sxz * ou.stresslet;
     if (now.size() == 2) {
       // the minimum image in a periodic box
       double dy = now[1].y - now[0].y, dz = now[1].z - now[0].z;
       if (s.lateral == "periodic") dy -= s.box_y * std::round(dy / s.box_y), dz -= s.box_z * std::round(dz / s.box_z);
-      out << "," << 0.5 * (now[1].x - now[0].x) << "," << dy << "," << dz << "," << gap;
+      out << "," << 0.5 * (now[1].x - now[0].x) * L << "," << dy * L << "," << dz * L << "," << gap * L;
     }
     out << "\n";
     out.flush();
@@ -451,8 +471,9 @@ int run(const Args& args) {
 
   std::unique_ptr<io::SurfaceWriter> surfaces;
   if (s.output.surfaces && rank == 0)
-    surfaces = std::make_unique<io::SurfaceWriter>(dir.string(), p, resume ? sim.time() : -1.0, "R (equivalent-sphere radius)",
-                                                   "1/shear_rate");
+    surfaces = std::make_unique<io::SurfaceWriter>(dir.string(), p, resume ? sim.time() * ou.time : -1.0,
+                                                   ou.l.empty() ? "R (equivalent-sphere radius)" : "um",
+                                                   ou.t.empty() ? "1/shear_rate" : "s", ou.length, ou.time);
   auto write_surfaces = [&]() {
     if (!s.output.surfaces) return;
     const std::vector<sh::ShVector> all = io::gather_shapes(sim.shapes(), p, comm);

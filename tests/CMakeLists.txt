@@ -123,6 +123,7 @@ bics_expect("cli:pair-bad-dx-rel" 1 "--dx-rel must lie in" pair --dx-rel 1.5)
 # scripts: each exits non-zero on any failed check
 bics_case("cases:run-from" run_from.sh)
 bics_case("cases:run-resume" run_resume.sh parallel)
+bics_case("cases:output-units" output_units.sh)
 bics_case("cases:pair-resume" pair_resume.sh parallel)
 bics_case("cases:probe" probe.sh)
 bics_case("cases:accuracy-wall-grid" accuracy_wall_grid.sh)

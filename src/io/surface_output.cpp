@@ -68,8 +68,8 @@ herr_t collect(hid_t group, const char* name, const H5L_info_t*, void* data) {
 }  // namespace
 
 SurfaceWriter::SurfaceWriter(const std::string& dir, int p, double resume_time, const std::string& length_unit,
-                             const std::string& time_unit)
-    : dir_(dir), p_(p) {
+                             const std::string& time_unit, double length_scale, double time_scale)
+    : dir_(dir), p_(p), length_scale_(length_scale), time_scale_(time_scale) {
   const sh::ShGrid grid(p);
   const int nlat = grid.nlat(), nlon = grid.nlon();
   npts_ = nlat * nlon + 2;
@@ -129,8 +129,9 @@ SurfaceWriter::SurfaceWriter(const std::string& dir, int p, double resume_time, 
   write_xmf();
 }
 
-void SurfaceWriter::write(double time, int step, const std::vector<sh::ShVector>& shapes) {
+void SurfaceWriter::write(double solver_time, int step, const std::vector<sh::ShVector>& shapes) {
   const sh::ShTransform tp(p_);
+  const double time = solver_time * time_scale_;
   const fs::path h5 = fs::path(dir_) / "run.h5", tmp = fs::path(dir_) / "run.h5.tmp";
   fs::copy_file(h5, tmp, fs::copy_options::overwrite_existing);
   const hid_t f = H5Fopen(tmp.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
@@ -153,8 +154,10 @@ void SurfaceWriter::write(double time, int step, const std::vector<sh::ShVector>
       const Eigen::Vector3d pole = sh::evaluate(shapes[c], th, 0.0);
       pts.insert(pts.end(), {pole[0], pole[1], pole[2]});
     }
-    for (double v : pts)
+    for (double& v : pts) {
       if (!std::isfinite(v)) throw Error("a cell surface holds a non-finite coordinate at t = " + std::to_string(time));
+      v *= length_scale_;
+    }
     write_array(g, ("cell_" + std::to_string(c + 1)).c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, pts, hsize_t(npts_), 3);
   }
   H5Gclose(g);

@@ -378,12 +378,16 @@ Scene parse_scene(const std::string& text, const std::string& name) {
                                        : "wall_order",
              "applies to the two-wall kernel only ([domain] walls = \"two\")");
 
-  const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every", "checkpoints_kept", "surfaces", "surfaces_every"}, 1);
+  const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every", "checkpoints_kept", "surfaces", "surfaces_every", "units"}, 1);
   s.output.every = out.number("every", 0.1 / T, 0.0, 1e7 / T, true) * T;
   s.output.checkpoint_every = out.number("checkpoint_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
   s.output.checkpoints_kept = out.integer("checkpoints_kept", 2, 0, 1000000);
   s.output.surfaces = out.boolean("surfaces", true);
   s.output.surfaces_every = out.number("surfaces_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
+  s.output.units = out.choice("units", "reduced", {"reduced", "physical"});
+  if (s.output.units == "physical" && s.units.system != "physical")
+    out.fail("units", "\"physical\" needs the scene in physical units, a [units] table with system = \"physical\" (radius_um, "
+                      "viscosity_mPas, shear_rate_per_s: docs/user-guide.md); or leave it out for output in R and 1/shear_rate");
 
   // cells
   const toml::node* cn = root.get("cell");
@@ -646,6 +650,7 @@ std::string describe(const Scene& s) {
   o << "output: every " << s.output.every << ", checkpoints every " << s.output.checkpoint_every
     << (s.output.checkpoints_kept == 0 ? " (all kept)" : " (the newest " + std::to_string(s.output.checkpoints_kept) + " kept)");
   if (s.output.surfaces) o << ", surfaces (run.h5, run.xmf) every " << s.output.surfaces_every;
+  if (s.output.units == "physical") o << "; written in um, s and Pa";
   o << "\n";
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
     const CellConfig& c = s.cells[i];

@@ -51,6 +51,7 @@ struct Output {
   int checkpoints_kept = 2;      // the newest N checkpoints are kept (0: all of them)
   bool surfaces = true;          // run.h5 + run.xmf
   double surfaces_every = 1.0;
+  std::string units = "reduced";  // or "physical": diagnostics.csv and run.h5 in um, s, Pa ([units] physical)
 };
 
 struct Units {
