@@ -8,12 +8,14 @@ velocity gradient) in unbounded shear, or between two walls W = WALLS apart (lat
 and is run for T_END strain units at each order p (upsample 3, ROS2 at dt = 0.01, as
 data/scenes/rbc-pair-skalak.toml). Each run goes to OUT/p<P>/ and continues from its checkpoint
 when run again (bics run --resume), so a long study can be stopped and restarted. From each run's
-diagnostics it reports, over the whole tumbles after T_FROM (default: a third of T_END):
+diagnostics it reports, from T_FROM on (default: a third of T_END; with two tumbles or more, over
+the whole tumbles):
 
-  - the tumbling period (the mean time between passes of the orientation angle through upright),
-    or, for a cell that never turns through upright, none (tank-treading or swinging);
-  - the time-weighted mean of the inclination (the orientation angle in the shear plane, pi/2 is
-    upright) and its range (the swinging amplitude) over the tank-treading cells;
+  - the number of tumbles (passes of the orientation angle through upright) and, for two or more,
+    the tumbling period (the mean time between them);
+  - for a cell that never turns through upright (tank-treading or swinging), the time-weighted mean
+    of the inclination (the orientation angle in the shear plane, pi/2 is upright) and its range
+    (the swinging amplitude);
   - the mean, smallest and largest deformation D;
   - the wall seconds per strain unit.
 
@@ -91,7 +93,7 @@ def run(bics, out, p, t_end, walls, ca):
 def observe(cols, t_from):
     t, D, a = cols["t"], cols["cell1_D"], cols["cell1_angle"]
     turns = [s for s in tumbles(t, a) if s >= t_from]
-    obs = {}
+    obs = {"tumbles": float(len(turns))}
     if len(turns) >= 2:
         obs["tumbling period"] = (turns[-1] - turns[0]) / (len(turns) - 1)
         t0, t1 = turns[0], turns[-1]
@@ -105,7 +107,7 @@ def observe(cols, t_from):
     obs["D mean"] = mean(D)
     obs["D min"] = min(D[i] for i in sel)
     obs["D max"] = max(D[i] for i in sel)
-    if len(turns) < 2:  # tank-treading or swinging: the inclination is defined throughout
+    if not turns:  # tank-treading or swinging: the inclination is defined throughout
         obs["inclination mean / pi"] = mean(a) / math.pi
         obs["inclination range / pi"] = (max(a[i] for i in sel) - min(a[i] for i in sel)) / math.pi
     return obs

@@ -101,7 +101,17 @@ def compare(traj, run):
     return rows
 
 
-def write(rows, out, label):
+def _bics_series(run, j, q):
+    c = run.cell(j)
+    if q == "x":
+        return c["t"], c["x"]
+    if q in ("y - y0", "z - z0"):
+        v = c[q[0]]
+        return c["t"], v - v[0]
+    return c["t"], c[q]
+
+
+def write(rows, out, label, run=None):
     os.makedirs(out, exist_ok=True)
     with open(os.path.join(out, "compare.csv"), "w") as f:
         f.write("t,lbm_cell,bics_cell,quantity,lbm,bics,difference\n")
@@ -127,7 +137,10 @@ def write(rows, out, label):
         for cid in sorted({r[1] for r in rows}):
             sel = sorted((r for r in rows if r[3] == q and r[1] == cid), key=lambda r: r[0])
             ax.plot([r[0] for r in sel], [r[4] for r in sel], "o", ms=3, label=f"{label} cell {cid}")
-            ax.plot([r[0] for r in sel], [r[5] for r in sel], "-", label=f"bics cell {sel[0][2]}")
+            if run is not None:  # bics at every output time of its run
+                ax.plot(*_bics_series(run, sel[0][2], q), "-", label=f"bics cell {sel[0][2]}")
+            else:
+                ax.plot([r[0] for r in sel], [r[5] for r in sel], "-", label=f"bics cell {sel[0][2]}")
         ax.set_ylabel(q)
     axes[-1, 0].set_xlabel("strain units")
     axes[0, 0].legend(fontsize=7)
@@ -135,6 +148,19 @@ def write(rows, out, label):
     fig.savefig(os.path.join(out, "compare.png"), dpi=110)
     plt.close(fig)
     return "\n".join(lines)
+
+
+def _join_signed(argv):
+    """--upper-wall -x as --upper-wall=-x (argparse takes -x for an option)."""
+    out, i = [], 0
+    while i < len(argv):
+        if argv[i] == "--upper-wall" and i + 1 < len(argv) and argv[i + 1] in ("+x", "-x"):
+            out.append("--upper-wall=" + argv[i + 1])
+            i += 2
+        else:
+            out.append(argv[i])
+            i += 1
+    return out
 
 
 def main(argv=None):
@@ -155,12 +181,13 @@ def main(argv=None):
     ap.add_argument("--time-unit", type=float, default=1.0, help="CSV: 1/shear_rate in its time unit")
     ap.add_argument("--label", default="LBM")
     ap.add_argument("-o", "--out", default="out/compare")
-    a = ap.parse_args(argv)
+    a = ap.parse_args(_join_signed(sys.argv[1:] if argv is None else argv))
     if a.hemocell and (a.walls is None or a.R is None or a.shear_rate is None):
         ap.error("--hemocell needs --walls, --R and --shear-rate")
     try:
-        rows = compare(lbm_cells(a), read_run(a.run))
-        print(write(rows, a.out, a.label))
+        run = read_run(a.run)
+        rows = compare(lbm_cells(a), run)
+        print(write(rows, a.out, a.label, run))
     except FormatError as e:
         print(f"bics compare: error: {e}", file=sys.stderr)
         return 1

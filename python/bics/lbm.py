@@ -279,6 +279,7 @@ def read_trajectories(path, length_unit=1.0, time_unit=1.0):
 
 
 def main(argv=None):
+    from .compare import _join_signed
     """python3 -m bics.lbm OUTPUTDIR --walls Z0,Z1 --R R --shear-rate G [--upper-wall +x|-x] [--box LX,LY]
     [--cell-type RBC] [--dt DT]: a HemoCell output in bics's units and axes, as CSV on stdout
     (t, cell, x, y, z, and D, angle where the surfaces were written)."""
@@ -294,7 +295,7 @@ def main(argv=None):
     ap.add_argument("--box", default=None, help="Lx,Ly: the periodic box, to unwrap crossings")
     ap.add_argument("--cell-type", default="RBC")
     ap.add_argument("--dt", type=float, default=None, help="the LBM time step (s), if no HDF5 file gives it")
-    a = ap.parse_args(argv)
+    a = ap.parse_args(_join_signed(sys.argv[1:] if argv is None else argv))
 
     def pair(text, name):
         try:
