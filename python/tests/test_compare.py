@@ -87,3 +87,37 @@ def test_refusals(run_dir, tmp_path):
     p.write_text("t,cell,x,y,z\n5,1,0,0,0\n6,1,0,0,0\n5,2,0,0,0\n6,2,0,0,0\n")
     with pytest.raises(bics.FormatError, match="no LBM time lies within"):
         compare.compare(bics.lbm.read_trajectories(str(p)), bics.read_run(str(run_dir)))
+
+
+def test_a_bics_run_in_hemocell_layout_reads_back(run_dir, tmp_path):
+    """The run's centres written as HemoCell writes them (SI, its axes, one file per iteration) and
+    read back through read_hemocell and to_bics: the same positions and dZ(t) to 1e-12."""
+    run = bics.read_run(str(run_dir))
+    R, rate, dt_lbm, z0, z1 = 3.21e-6, 1000.0, 5e-8, 0.0, 20e-6  # 20 um between the walls: cells well inside
+    mid = 0.5 * (z0 + z1)
+    (tmp_path / "csv").mkdir()
+    t = run.diagnostics["t"]
+    for k in range(len(t)):
+        it = int(round(t[k] / rate / dt_lbm))
+        lines = [bics.lbm.HEMOCELL_HEADER]
+        for i in (1, 2):
+            c = run.cell(i)
+            X, Y, Z = -c["z"][k] * R, c["y"][k] * R, c["x"][k] * R + mid  # the wall at z1 moving towards -x
+            lines.append(f"{X!r},{Y!r},{Z!r},1e-10,8e-17,0,{i - 1},{i - 1},0,0,0")
+        (tmp_path / "csv" / f"RBC.{it:012d}.csv").write_text("\n".join(lines) + "\n")
+    s = bics.lbm.read_hemocell(str(tmp_path), dt=dt_lbm)
+    back = bics.lbm.to_bics(s, (z0, z1), R, rate, "-x")
+    np.testing.assert_allclose(back[0]["t"], t, rtol=0, atol=1e-12)
+    for i in (1, 2):
+        for q in ("x", "y", "z"):
+            np.testing.assert_allclose(back[i - 1][q], run.cell(i)[q], rtol=0, atol=1e-12)
+    # dZ(t) of the cells as written (diagnostics.csv's own dZ column is printed to 12 digits: 1e-11)
+    np.testing.assert_allclose(back[1]["z"] - back[0]["z"], run.cell(2)["z"] - run.cell(1)["z"], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(back[1]["z"] - back[0]["z"], run.diagnostics["dZ"], rtol=0, atol=1e-10)
+
+
+def test_non_increasing_times_are_refused(tmp_path):
+    p = tmp_path / "t.csv"
+    p.write_text("t,cell,x,y,z\n0,1,0,0,0\n0.2,1,0,0,0\n0.1,1,0,0,0\n")
+    with pytest.raises(bics.FormatError, match="do not increase"):
+        bics.lbm.read_trajectories(str(p))

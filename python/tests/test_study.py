@@ -80,3 +80,16 @@ def test_refused_before_any_run(bics_binary, scene, tmp_path, vary, observe, mes
     r = study(bics_binary, str(scene), "--vary", vary, "--observe", observe, "-o", str(tmp_path / "s"))
     assert r.returncode == 1 and message in r.stderr, r.stderr
     assert not list((tmp_path).rglob("diagnostics.csv"))
+
+
+def test_richardson_on_a_manufactured_ladder():
+    from bics.study import orders
+    h = [0.4, 0.2, 0.1, 0.05]
+    v = [1.0 + 3.0 * x ** 2 - 2.0 * x ** 3 for x in h]  # second order with a third-order term
+    (q1, e1), (q2, e2) = orders(h, v, "numerics.dt")
+    assert q1 < q2 < 2.0 and q2 == pytest.approx(2.0, abs=0.2)  # the third-order term fades as h shrinks
+    assert abs(e2 - 1.0) < abs(e1 - 1.0) < abs(v[-1] - 1.0)
+    # orders: the step size is 1/p, so p = 8, 16, 32 with an error of 5/p^3 gives the third order
+    p = [8, 16, 32]
+    (q, e), = orders(p, [2.0 + 5.0 / x ** 3 for x in p], "numerics.p")
+    assert q == pytest.approx(3.0, rel=1e-9) and e == pytest.approx(2.0, rel=1e-12)
