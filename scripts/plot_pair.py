@@ -15,25 +15,26 @@ cells' tumbling is judged stationary by its period means, not by a fixed window,
 the swing.
 """
 import argparse
-import csv
 import math
+import os
 import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bics.errors import FormatError  # noqa: E402
+from bics.table import read_columns  # noqa: E402
+
 
 def read(src):
+    """diagnostics.csv by column (python/bics), as lists of floats; a clear exit on a bad file."""
     try:
-        with open(src) as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        sys.exit(f"{src}: cannot read it ({e.strerror})")
-    if not rows or "dZ" not in rows[0]:
+        cols = read_columns(src)
+    except FormatError as e:
+        sys.exit(str(e))
+    if "dZ" not in cols or not len(cols["dZ"]):
         sys.exit(f"{src}: no dX/dZ columns (a two-cell run writes them)")
-    try:
-        return {k: [float(r[k]) for r in rows] for k in rows[0]}
-    except (TypeError, ValueError):
-        sys.exit(f"{src}: a row is short or holds something that is not a number (a run killed while writing?)")
+    return {k: [float(x) for x in v] for k, v in cols.items()}
 
 
 def plot(cols, dst):
