@@ -16,12 +16,14 @@ shown on that run's time axis.
 
 usage: /usr/bin/python3 scripts/plot_crystal.py DIR [--window T] [--box Ly,Lz] [--t0 T] [--every T] [--chain I,J,...]"""
 import argparse
-import csv
 import itertools
-import json
 import math
 import os
 import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import bics  # noqa: E402
 
 
 def wrap(d, L):
@@ -54,13 +56,14 @@ def main():
             Ly, Lz = (float(v) for v in a.box.split(","))
         except ValueError:
             raise SystemExit(f"--box takes two comma-separated numbers such as 18,25 (got '{a.box}')")
-    else:
-        summary_path = os.path.join(a.dir, "summary.json")
-        if not os.path.exists(summary_path):
-            raise SystemExit(f"{summary_path} is missing (the run has not finished): give the box with --box Ly,Lz")
-        with open(summary_path) as f:
-            summary = json.load(f)
-        resolved = summary.get("resolved")
+    try:
+        run = bics.read_run(a.dir)
+    except bics.FormatError as e:
+        raise SystemExit(str(e))
+    if not a.box:
+        if run.summary is None:
+            raise SystemExit(f"{os.path.join(a.dir, 'summary.json')} is missing (the run has not finished): give the box with --box Ly,Lz")
+        resolved = run.summary.get("resolved")
         if isinstance(resolved, dict):  # the resolved scene as fields
             box = resolved.get("domain", {}).get("box")
             if not box:
@@ -71,17 +74,15 @@ def main():
             if not m:
                 raise SystemExit(f"{a.dir}: not a run in a periodic box (no box in summary.json)")
             Ly, Lz = float(m.group(1)), float(m.group(2))
-    with open(os.path.join(a.dir, "diagnostics.csv")) as f:
-        rows = list(csv.DictReader(f))
-    if len(rows) < 2:
+    cols = run.diagnostics
+    if len(cols["t"]) < 2:
         raise SystemExit(f"{a.dir}/diagnostics.csv has no time series yet")
-    n = 0
-    while f"cell{n + 1}_y" in rows[0]:
-        n += 1
+    n = run.cells
     if any(not 0 <= c < n for c in chain) or len(chain) == 1:
         raise SystemExit(f"--chain takes two or more of the run's cells 1 ... {n} (got '{a.chain}')")
-    t = [a.t0 + float(r["t"]) for r in rows]
-    pos = [[(float(r[f"cell{i + 1}_x"]), float(r[f"cell{i + 1}_y"]), float(r[f"cell{i + 1}_z"])) for i in range(n)] for r in rows]
+    t = [a.t0 + float(v) for v in cols["t"]]
+    xyz = [[cols[f"cell{i + 1}_{q}"] for q in "xyz"] for i in range(n)]
+    pos = [[(float(xyz[i][0][k]), float(xyz[i][1][k]), float(xyz[i][2][k])) for i in range(n)] for k in range(len(t))]
 
     def dist(p, i, j):  # distance of cells i and j in the (y, z) plane, minimum image
         return math.hypot(wrap(p[i][1] - p[j][1], Ly), wrap(p[i][2] - p[j][2], Lz))
