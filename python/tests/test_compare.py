@@ -1,11 +1,10 @@
 """bics compare: trajectories written from a bics run compare with it to round-off, a shift shows as itself."""
-import os
-import subprocess
 
 import numpy as np
 import pytest
 
 import bics
+from conftest import make_run
 from bics import compare
 
 SCENE = """
@@ -30,16 +29,9 @@ t_end = 0.5
 every = 0.05
 surfaces = false
 """
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-
-
 @pytest.fixture(scope="module")
 def run_dir(tmp_path_factory, bics_binary):
-    d = tmp_path_factory.mktemp("cmp")
-    (d / "scene.toml").write_text(SCENE)
-    r = subprocess.run([bics_binary, "run", str(d / "scene.toml"), "-o", str(d / "run")], env=ENV, capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    return d / "run"
+    return make_run(tmp_path_factory, bics_binary, "cmp", SCENE)
 
 
 def write_csv(path, run, shift=0.0, L=2.0, T=0.5, every=2):

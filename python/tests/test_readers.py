@@ -1,12 +1,12 @@
 """The Python readers against what bics writes: a short run made here, and a shipped pair study."""
 import os
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
 import bics
+from conftest import make_run
 
 SCENE = """
 [[cell]]
@@ -31,17 +31,9 @@ every = 0.1
 surfaces_every = 0.25
 checkpoint_every = 0.2
 """
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-
-
 @pytest.fixture(scope="module")
 def run_dir(tmp_path_factory, bics_binary):
-    d = tmp_path_factory.mktemp("run")
-    (d / "scene.toml").write_text(SCENE)
-    r = subprocess.run([bics_binary, "run", str(d / "scene.toml"), "-o", str(d / "out")], env=ENV, capture_output=True,
-                       text=True)
-    assert r.returncode == 0, r.stderr
-    return d / "out"
+    return make_run(tmp_path_factory, bics_binary, "run", SCENE)
 
 
 def test_run_diagnostics_and_summary(run_dir):

@@ -1,12 +1,11 @@
 """bics.Scene: load, change, write; the written scene is the same scene for bics too."""
 import os
-import subprocess
 
 import pytest
 
 import bics
+from conftest import bics_call
 
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
 def test_round_trip_and_keys(source_dir, tmp_path, bics_binary):
@@ -18,7 +17,7 @@ def test_round_trip_and_keys(source_dir, tmp_path, bics_binary):
     s.write(out)
     again = bics.Scene.load(out)
     assert again.data == s.data
-    r = subprocess.run([bics_binary, "check", str(out)], env=ENV, capture_output=True, text=True)
+    r = bics_call(bics_binary, "check", str(out))
     assert r.returncode == 0, r.stderr
 
 

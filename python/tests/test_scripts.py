@@ -7,9 +7,9 @@ import shutil
 import subprocess
 
 import pytest
+from conftest import bics_env
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
@@ -25,7 +25,7 @@ def same(expected, got, rtol=1e-6):
 
 
 def script(source_dir, name, *args, cwd=None):
-    r = subprocess.run(["/usr/bin/python3", os.path.join(source_dir, "scripts", name), *args], env=ENV, capture_output=True,
+    r = subprocess.run(["/usr/bin/python3", os.path.join(source_dir, "scripts", name), *args], env=bics_env(), capture_output=True,
                        text=True, cwd=cwd)
     assert r.returncode == 0, r.stderr
     return r.stdout

@@ -1,8 +1,7 @@
 """bics study: a time-step ladder with a known order, reuse of finished runs, and refusals before any run."""
-import os
-import subprocess
 
 import pytest
+from conftest import bics_call
 
 SCENE = """
 [[cell]]
@@ -20,11 +19,10 @@ t_end = 0.4
 every = 0.1
 surfaces = false
 """
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
 def study(bics_binary, *args):
-    return subprocess.run([bics_binary, "study", *args], env=ENV, capture_output=True, text=True)
+    return bics_call(bics_binary, "study", *args)
 
 
 @pytest.fixture(scope="module")
