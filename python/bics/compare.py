@@ -28,40 +28,13 @@ QUANTITIES = ("x", "y - y0", "z - z0", "D", "angle")
 
 def lbm_cells(a):
     if a.hemocell:
-        walls = _pair(a.walls, "--walls")
-        box = _pair(a.box, "--box") if a.box else None
+        walls = lbm.parse_pair(a.walls, "--walls")
+        box = lbm.parse_pair(a.box, "--box") if a.box else None
         s = lbm.read_hemocell(a.hemocell, a.cell_type, a.dt)
-        traj = lbm.to_bics(s, walls, a.R, a.shear_rate, a.upper_wall, box)
-        Q = lbm.axes_to_bics(a.upper_wall)
-        for it_index, it in enumerate(s.iterations):  # D and the inclination where surfaces were written
-            try:
-                cells = lbm.read_surfaces(a.hemocell, int(it), a.cell_type)
-            except FormatError:
-                continue
-            if len(cells) != len(traj):
-                continue
-            for cid, d in traj.items():  # surfaces to series cells by their centroid
-                cx = np.array([d["x"][it_index]])
-                best = None
-                for pos, tri in cells:
-                    V, _, cen, M = lbm.mesh_moments(pos, tri)
-                    dist = abs((cen[2] - 0.5 * sum(walls)) / a.R - cx[0])  # across the gap, in bics's units
-                    if best is None or dist < best[0]:
-                        best = (dist, lbm.taylor_deformation(Q @ M @ Q.T, V))
-                d.setdefault("D", np.full(len(d["t"]), np.nan))[it_index] = best[1][0]
-                d.setdefault("angle", np.full(len(d["t"]), np.nan))[it_index] = best[1][1]
-        return traj
+        return lbm.add_shapes(lbm.to_bics(s, walls, a.R, a.shear_rate, a.upper_wall, box), s, walls, a.R, a.upper_wall)
     if a.csv:
         return lbm.read_trajectories(a.csv, a.length_unit, a.time_unit)
     raise ValueError("give --hemocell or --csv")
-
-
-def _pair(text, name):
-    try:
-        u, v = (float(x) for x in text.split(","))
-        return u, v
-    except (ValueError, AttributeError):
-        raise FormatError(f"{name} takes two comma-separated numbers (got '{text}')") from None
 
 
 def compare(traj, run):

@@ -255,6 +255,36 @@ def axes_to_bics(upper_wall_moves="-x"):
     return np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [s, 0.0, 0.0]])
 
 
+def add_shapes(traj, series, walls, R, upper_wall_moves="-x"):
+    """Adds "D" and "angle" (bics's definition, in its axes) to each cell of to_bics's result, at the
+    iterations whose surfaces were written (nan elsewhere); each surface goes to the series cell
+    nearest it across the gap."""
+    Q = axes_to_bics(upper_wall_moves)
+    for d in traj.values():
+        d["D"], d["angle"] = np.full(len(d["t"]), np.nan), np.full(len(d["t"]), np.nan)
+    for k, it in enumerate(series.iterations):
+        try:
+            cells = read_surfaces(series.path, int(it), series.cell_type)
+        except FormatError:
+            continue  # no surfaces at this iteration
+        if len(cells) != len(traj):
+            continue
+        moments = [mesh_moments(pos, tri) for pos, tri in cells]
+        for d in traj.values():
+            V, _, cen, M = min(moments, key=lambda m: abs((m[2][2] - 0.5 * sum(walls)) / R - d["x"][k]))
+            d["D"][k], d["angle"][k] = taylor_deformation(Q @ M @ Q.T, V)
+    return traj
+
+
+def parse_pair(text, name):
+    """Two comma-separated numbers of a command-line option."""
+    try:
+        u, v = (float(x) for x in text.split(","))
+        return u, v
+    except (ValueError, AttributeError):
+        raise FormatError(f"{name} takes two comma-separated numbers (got '{text}')") from None
+
+
 def read_trajectories(path, length_unit=1.0, time_unit=1.0):
     """A plain trajectory CSV (t,cell,x,y,z and optionally D,angle), already in bics's axes: lengths
     divided by length_unit (R) and times by time_unit (1/shear_rate). Times must increase and every
@@ -297,34 +327,18 @@ def main(argv=None):
     ap.add_argument("--dt", type=float, default=None, help="the LBM time step (s), if no HDF5 file gives it")
     a = ap.parse_args(_join_signed(sys.argv[1:] if argv is None else argv))
 
-    def pair(text, name):
-        try:
-            u, v = (float(x) for x in text.split(","))
-            return u, v
-        except ValueError:
-            sys.exit(f"--{name} takes two comma-separated numbers (got '{text}')")
-
-    walls, box = pair(a.walls, "walls"), (pair(a.box, "box") if a.box else None)
     try:
+        walls, box = parse_pair(a.walls, "--walls"), (parse_pair(a.box, "--box") if a.box else None)
         s = read_hemocell(a.outputdir, a.cell_type, a.dt)
-        traj = to_bics(s, walls, a.R, a.shear_rate, a.upper_wall, box)
-        Q = axes_to_bics(a.upper_wall)
-        shapes = {}
-        for it in s.iterations:
-            try:
-                cells = read_surfaces(a.outputdir, int(it), a.cell_type)
-            except FormatError:
-                continue
-            if len(cells) == len(s.cells) == 1:
-                V, _, _, M = mesh_moments(*cells[0])
-                shapes[int(it)] = taylor_deformation(Q @ M @ Q.T, V)
+        traj = add_shapes(to_bics(s, walls, a.R, a.shear_rate, a.upper_wall, box), s, walls, a.R, a.upper_wall)
     except FormatError as e:
         sys.exit(f"bics.lbm: {e}")
     print(f"# {s.velocity_note}", file=sys.stderr)
     print("t,cell,x,y,z,D,angle")
     for cid, d in traj.items():
-        for k, it in enumerate(s.iterations):
-            shape = f"{shapes[int(it)][0]:.6g},{shapes[int(it)][1]:.6g}" if int(it) in shapes else ","  # empty: no surface
+        for k in range(len(s.iterations)):
+            D, ang = d["D"][k], d["angle"][k]
+            shape = f"{D:.6g},{ang:.6g}" if math.isfinite(D) else ","  # empty: no surface at this output
             print(f"{d['t'][k]:.6g},{cid},{d['x'][k]:.6g},{d['y'][k]:.6g},{d['z'][k]:.6g},{shape}")
 
 
