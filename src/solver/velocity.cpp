@@ -63,7 +63,7 @@ Points gathered(const std::vector<Points>& parts, MPI_Comm comm) { return allgat
 VelocitySolver::VelocitySolver(const kernels::Kernel& kernel, ShearFlow flow, Discretization d, MPI_Comm comm)
     : kernel_(kernel), flow_(flow), d_(d), comm_(comm), tp_(d.p), tq_(d.q_smooth),
       tnear_(d.q_near > 0 ? d.q_near : 4 * d.p), tw_(d.q_wall > 0 ? d.q_wall : d.p), singular_(d.p, d.q_singular),
-      terms_(detail::make_terms(kernel, d)) {
+      terms_(detail::make_terms(kernel, d)), grids_(detail::grids_needed(terms_)) {
   require(d.q_wall == 0 || (d.q_wall >= 2 && d.q_wall <= d.p),
           "velocity solver: the smooth wall part's order must lie in [2, p] (0: p)");
   require(d.q_smooth >= d.p, "velocity solver: the upsampled order must be at least p");
@@ -76,7 +76,7 @@ Cells VelocitySolver::make_cells(const std::vector<sh::ShVector>& x, const std::
                                  const std::vector<Body>& bodies) const {
   using detail::grid_bit;
   const std::size_t nc = x.size();
-  const unsigned grids = detail::grids_needed(terms_) | grid_bit(detail::kUpsampled);
+  const unsigned grids = grids_ | grid_bit(detail::kUpsampled);  // the upsampled grid also gives near zones, centres
   Cells cells;
   cells.npts_p = tp_.grid().size();
   cells.body = bodies;
@@ -180,7 +180,7 @@ Density VelocitySolver::density(const Cells& cells, Layer layer, std::vector<sh:
                                 const std::vector<double>& scale) const {
   using detail::grid_bit;
   const std::size_t nc = coeffs.size();
-  const unsigned grids = detail::grids_needed(terms_);
+  const unsigned grids = grids_;
   Density d;
   d.layer = layer;
   if (d_.near_singular) d.all = allgather_coeffs(coeffs, d_.p, comm_);

@@ -117,6 +117,7 @@ class VelocitySolver {
   sh::ShTransform tp_, tq_, tnear_, tw_;  // tw_: the smooth wall part's grid (order q_wall)
   quadrature::SingularQuadrature singular_;
   std::vector<std::unique_ptr<detail::Term>> terms_;  // the domain's interaction terms (solver/terms.hpp)
+  unsigned grids_ = 0;                               // the source grids the terms need (bits of detail::Grid)
   int iterations_ = 0, near_targets_ = 0;
   std::unique_ptr<GmresSolver> gmres_;  // made on the first solve that needs it
 };
