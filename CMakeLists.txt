@@ -81,6 +81,7 @@ add_library(bics_core
   src/solver/simulation.cpp
   src/solver/semi_implicit.cpp
   src/solver/probe.cpp
+  src/diagnostics/relaxation.cpp
   src/diagnostics/shape.cpp
   src/scene/scene.cpp
   src/scene/build.cpp

@@ -1,30 +1,39 @@
 // bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA]
 //           [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q]
-//           [--integrator rk4|heun|semi-implicit|ros2] [--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--window T] [--tol V]
-//           [--dx-rel X] [--box Ly,Lz] [--volume-correction E] [--max-steps N]
+//           [--integrator rk4|heun|semi-implicit|ros2] [--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T]
+//           [--rule fit|range|mean] [--accuracy A] [--fit-window L] [--window T] [--tol V] [--dx-rel X]
+//           [--box Ly,Lz|none] [--volume-correction E] [--max-steps N]
 //
-// The pair-interaction study between two walls (issue: blood-crystal physics). For each gap W two
-// cells start on the mid-plane: capsules (reduced volume 0.98, neo-Hookean or Skalak with area
-// dilation C, capillary number CA in G_s units, axis along the flow), RBCs (reduced volume 0.64, the same law with the reduced bending
-// modulus KB, lying flat: axis normal to the walls) or rigid spheres (the control: no migration,
-// no membrane); they start at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in a laterally unbounded
-// gap or a periodic box Ly x Lz (then dZ is the minimum image), and are advanced until the separation is stationary: dZ and dX each
-// varying by less than TOL x WINDOW over the last WINDOW strain units (TOL in R per strain unit), dX
-// also by less than X |dX| (or 1 % of TOL x WINDOW; X = 0 drops this condition), or until T_MAX (then reported as
-// not stationary); with --rule mean the means over the last two windows must differ by less than that
-// (a pair in a limit cycle: its cells' shapes oscillate), and the last window's means are reported. Writes DIR/pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, sign of dX0, strain units, wall
-// seconds, stationary) and per gap DIR/orbit-W<W>.csv (t, dX, dZ, written as it grows), scene-W<W>.toml (the
-// scene that ran) and state-W<W>.h5 (a checkpoint, every strain unit and at the end). A gap already in
-// pair.csv is skipped, an unfinished one continues from its state (a not stationary one too when
-// T_MAX is raised), so an interrupted study continues where it stopped. Plots:
+// The pair-interaction study between two walls. For each gap W two cells start on the mid-plane:
+// capsules (reduced volume 0.98, neo-Hookean or Skalak with area dilation C, capillary number CA in
+// G_s units, axis along the flow), RBCs (reduced volume 0.64, the same law with the reduced bending
+// modulus KB, lying flat: axis normal to the walls) or rigid spheres (the control: no migration, no
+// membrane); they start at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in the
+// paper's periodic box (18 x 36 R, 12 x 27 R for RBCs; dZ is the minimum image), another box, or a
+// laterally unbounded gap (--box none). They are advanced until the stationary distance is known:
+// by default (--rule fit) until the limit of dZ(t), fitted every strain unit
+// (diagnostics::LimitEstimator), has an error bar within A of itself; with --rule range until dZ
+// and dX each vary by less than TOL x WINDOW over the last WINDOW strain units (TOL in R per strain
+// unit), dX also by less than X |dX| (or 1 % of TOL x WINDOW; X = 0 drops this condition); with
+// --rule mean until the means over the last two windows differ by less than that (a pair in a limit
+// cycle: its cells' shapes oscillate), the last window's means reported; or until T_MAX (then
+// reported as not stationary). Writes DIR/pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, sign of dX0, strain
+// units, wall seconds, stationary, dZ0's error bar in R) and per gap DIR/orbit-W<W>.csv (t, dX, dZ,
+// written as it grows), scene-W<W>.toml (the scene that ran) and state-W<W>.h5 (a checkpoint,
+// every strain unit and at the end). A gap already in pair.csv is skipped, an unfinished one
+// continues from its state (a not stationary one too when T_MAX is raised), so an interrupted
+// study continues where it stopped. Plots:
 //   /usr/bin/python3 scripts/plot_pair_study.py DIR
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "bics/diagnostics/relaxation.hpp"
 #include "bics/io/checkpoint.hpp"
 #include "bics/scene/build.hpp"
 #include "bics/surface/surface.hpp"
@@ -42,7 +51,8 @@ namespace {
 const char* pair_usage =
     "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
     "[--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q] [--integrator rk4|heun|semi-implicit|ros2] "
-    "[--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--window T] [--tol V] [--dx-rel X] [--rule range|mean] [--box Ly,Lz] [--volume-correction E] [--max-steps N]";
+    "[--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--rule fit|range|mean] [--accuracy A] [--fit-window L] "
+    "[--window T] [--tol V] [--dx-rel X] [--box Ly,Lz|none] [--volume-correction E] [--max-steps N]";
 
 std::vector<double> parse_list(const std::string& key, const std::string& v) {
   std::vector<double> out;
@@ -91,7 +101,10 @@ int pair(const Args& args) {
   std::string model = "capsule", integrator = "rk4", law = "neo-hookean";
   double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, bending = -1.0, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
   double dx_rel = 0.05;
-  std::string rule = "range";
+  std::string rule = "fit";
+  double accuracy = 0.01, fit_window = 20.0;  // --rule fit: the relative error bar asked for, the fits' window
+  bool range_options = false, fit_options = false;  // --window, --tol, --dx-rel given; --accuracy, --fit-window given
+  bool unbounded = false;
   double gmres_rtol = 1e-10;
   bool ca_given = false, rtol_given = false;
   double C = -1.0;  // Skalak's area dilation; < 0: the paper's 200
@@ -121,11 +134,17 @@ int pair(const Args& args) {
     else if (a == "--gmres-rtol") gmres_rtol = parse_value(a, value()), rtol_given = true;
     else if (a == "--dt") dt = parse_value(a, value());
     else if (a == "--t-max") t_max = parse_value(a, value());
-    else if (a == "--window") window = parse_value(a, value());
-    else if (a == "--tol") tol = parse_value(a, value());
-    else if (a == "--dx-rel") dx_rel = parse_value(a, value());
+    else if (a == "--window") window = parse_value(a, value()), range_options = true;
+    else if (a == "--tol") tol = parse_value(a, value()), range_options = true;
+    else if (a == "--dx-rel") dx_rel = parse_value(a, value()), range_options = true;
+    else if (a == "--accuracy") accuracy = parse_value(a, value()), fit_options = true;
+    else if (a == "--fit-window") fit_window = parse_value(a, value()), fit_options = true;
     else if (a == "--rule") rule = value();
-    else if (a == "--box") box = parse_list(a, value());
+    else if (a == "--box") {
+      const std::string& v = value();
+      if (v == "none") unbounded = true, box.clear();
+      else box = parse_list(a, v), unbounded = false;
+    }
     else if (a == "--volume-correction") volume_correction = parse_value(a, value());
     else if (a == "--max-steps") max_steps = long(parse_value(a, value()));
     else if (a.rfind("--", 0) == 0 || a == "-h") throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
@@ -154,18 +173,28 @@ int pair(const Args& args) {
   for (double W : gaps) require(W >= 2.5 && W <= 100, "--gaps: each gap must lie in [2.5, 100] (R); a capsule spans 1.8R");
   require(dz0 > 0.5 && dz0 < 10, "--dz0 (the initial dZ in units of W) must lie in (0.5, 10)");
   require(std::abs(dx0) < 0.3, "--dx0 must lie in (-0.3, 0.3) (R)");
-  require(window > 0 && t_max > 2 * window, "--t-max must exceed twice --window");
-  require(rule == "range" || rule == "mean", "--rule must be range or mean (got '" + rule + "')");
+  require(rule == "fit" || rule == "range" || rule == "mean", "--rule must be fit, range or mean (got '" + rule + "')");
+  require(rule != "fit" || !range_options, "--window, --tol and --dx-rel belong to --rule range or mean; the default rule "
+          "(fit) takes --accuracy and --fit-window");
+  require(rule == "fit" || !fit_options, "--accuracy and --fit-window belong to --rule fit; remove them or drop --rule " + rule);
+  require(accuracy > 0 && accuracy < 0.5, "--accuracy (the relative error bar of dZ0 asked for) must lie in (0, 0.5), e.g. 0.01");
+  require(fit_window >= 1, "--fit-window must be at least 1 strain unit");
+  require(rule == "fit" || (window > 0 && t_max > 2 * window), "--t-max must exceed twice --window");
   require(dx_rel >= 0 && dx_rel < 1, "--dx-rel must lie in [0, 1) (0: dX only needs to stay within tol x window)");
   require(tol > 0, "--tol must be positive");
   require(max_steps == -1 || max_steps > 0, "--max-steps must be a positive number of steps");
   require(volume_correction >= 0 && volume_correction <= 1e-2,
           "--volume-correction (the |dV/V0| above which a cell's volume is restored) must lie in [0, 1e-2]");
-  require(box.empty() || (box.size() == 2 && box[0] > 0 && box[1] > 0), "--box takes two positive lengths Ly,Lz, e.g. 18,36");
+  require(box.empty() || (box.size() == 2 && box[0] > 0 && box[1] > 0), "--box takes two positive lengths Ly,Lz, e.g. 18,36, or none");
+  // the paper's periodic boxes: 18 R x 36 R for capsules (and the rigid control), 12 R x 27 R for RBCs
+  if (box.empty() && !unbounded) box = model == "rbc" ? std::vector<double>{12.0, 27.0} : std::vector<double>{18.0, 36.0};
 
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
+  if (rule == "fit" && t_max < 3 * fit_window && rank == 0)
+    std::fprintf(stderr, "note: --t-max %g is shorter than the fit rule's first estimate (3 x --fit-window = %g strain "
+                 "units): every gap will be reported as not stationary\n", t_max, 3 * fit_window);
   const fs::path dir(out_dir);
   const fs::path table = dir / "pair.csv";
   // the scene of gap W, all but its t_end (--t-max may be raised when a study is continued)
@@ -215,8 +244,9 @@ int pair(const Args& args) {
     std::ifstream in(table);
     std::string line;
     std::getline(in, line);
+    // rows of studies written before the error column get an empty one
     while (std::getline(in, line))
-      if (!line.empty()) done.push_back(line);
+      if (!line.empty()) done.push_back(std::count(line.begin(), line.end(), ',') == 7 ? line + "," : line);
   }
   auto row_of = [&](double W) -> const std::string* {
     for (const auto& l : done)
@@ -227,11 +257,11 @@ int pair(const Args& args) {
   // from its saved state
   auto continues = [&](double W) {
     const std::string* r = row_of(W);
-    if (!r || r->size() < 3 || r->substr(r->size() - 3) != ",no" || !fs::exists(state_path(W))) return false;
+    if (!r || !fs::exists(state_path(W))) return false;
     std::vector<std::string> f;
     std::stringstream ss(*r);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    return f.size() == 8 && t_max > std::stod(f[5]) + 1e-9;
+    return f.size() >= 8 && f[7] == "no" && t_max > std::stod(f[5]) + 1e-9;
   };
   // before anything is written: a saved state must come from this gap's scene
   for (double W : gaps) {
@@ -256,7 +286,7 @@ int pair(const Args& args) {
   auto write_table = [&]() {
     if (rank != 0) return;
     std::ofstream o(table, std::ios::trunc);
-    o << "W_over_R,dZ0_over_R,dZ0_over_W,dX0_over_R,sign_dX0,strain_units,wall_seconds,stationary\n";
+    o << "W_over_R,dZ0_over_R,dZ0_over_W,dX0_over_R,sign_dX0,strain_units,wall_seconds,stationary,dZ0_error_over_R\n";
     for (const auto& l : done) o << l << "\n";
   };
   write_table();
@@ -289,6 +319,21 @@ int pair(const Args& args) {
       return mpi::allgather(local.data(), int(local.size()), comm);
     };
     std::vector<Point> orbit;
+    // --rule fit: the limit of dZ estimated every strain unit (a window whose dZ stays within a
+    // quarter of the accuracy is its own limit)
+    diagnostics::LimitEstimator estimator(fit_window, 0.25 * accuracy * dz0 * W);
+    diagnostics::LimitEstimate estimate;
+    // fed t and dZ as orbit-W<W>.csv holds them (10 digits), so that a continued gap, which reads its
+    // orbit back, makes the same estimates as an uninterrupted one
+    auto feed = [&](const Point& q) {
+      auto held = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.10g", v);
+        return std::strtod(text, nullptr);
+      };
+      estimator.add(held(q.t), held(q.dZ));
+      if ((orbit.size() - 1) % 10 == 0) estimate = estimator.update();
+    };
     std::vector<std::string> kept;  // a continued gap's orbit rows up to its state, rewritten as they were
     double worst_volume = 0.0;      // the largest |dV/V0| of either cell so far
     long corrections = 0;           // volume corrections of this rank's cells in this run
@@ -307,6 +352,7 @@ int pair(const Args& args) {
         const int got = std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &q.t, &q.dX, &q.dZ, &dv);
         if (got < 3 || q.t > c.time + 1e-9) break;
         orbit.push_back(q);
+        feed(q);
         kept.push_back(line);
         if (got == 4) worst_volume = std::max(worst_volume, dv);
       }
@@ -333,6 +379,7 @@ int pair(const Args& args) {
       double dz = c[5] - c[2];
       if (!box.empty()) dz -= box[1] * std::round(dz / box[1]);
       orbit.push_back({sim.time(), 0.5 * (c[3] - c[0]), dz});
+      feed(orbit.back());
       std::vector<double> local;
       for (const auto& d : sim.drift()) local.insert(local.end(), {std::abs(d.volume_error), std::abs(d.area_error)});
       const std::vector<double> e = mpi::allgather(local, comm);
@@ -352,6 +399,7 @@ int pair(const Args& args) {
     if (!continued) record();
     bool stationary = false;
     Window last_window;  // --rule mean reports its means
+    double dz_error = -1.0;  // the reported dZ0's error bar (< 0: none yet)
     double next = 0.1;  // the same sequence of output times as an uninterrupted run
     while (next < sim.time() + 1e-9) next += 0.1;
     while (sim.time() < t_max - 1e-9 && !stationary) {
@@ -371,7 +419,13 @@ int pair(const Args& args) {
       next += 0.1;
       record();
       if (orbit.size() % 10 == 1) save_state();  // every strain unit
-      if (sim.time() >= 2 * window) {
+      if (rule == "fit") {
+        // the estimate made at this strain unit (feed, every tenth orbit point)
+        if ((orbit.size() - 1) % 10 == 0 && estimate.valid) {
+          dz_error = estimate.error;
+          stationary = estimate.error <= accuracy * std::abs(estimate.value);
+        }
+      } else if (sim.time() >= 2 * window) {
         // stationary: over the last window dZ and dX stay within tol x window (a least-squares slope
         // alone is also small at the turning point of an overshoot), and dX also within dx_rel of
         // its size (or 1 % of tol x window): late in a run dZ grows by about 2 dX per strain unit
@@ -384,23 +438,30 @@ int pair(const Args& args) {
         const double x_bound = dx_rel > 0 ? std::max(dx_rel * std::abs(dX_ref), 1e-2 * tol * window) : tol * window;
         if (rule == "range") {
           stationary = last.z_hi - last.z_lo < tol * window && last.x_hi - last.x_lo < std::min(x_bound, tol * window);
+          dz_error = last.z_hi - last.z_lo;
         } else {
           const Window prev = window_stats(orbit, sim.time() - 2 * window, sim.time() - window);
           stationary = std::abs(last.z_mean - prev.z_mean) < tol * window &&
                        std::abs(last.x_mean - prev.x_mean) < std::min(x_bound, tol * window);
+          dz_error = std::abs(last.z_mean - prev.z_mean);
         }
         last_window = last;
       }
-      if (rank == 0 && orbit.size() % 50 == 1) {
-        // the rate of dZ over the last strain unit, and the time left at most (to --t-max, at the
-        // pace since this run's start)
+      if (rank == 0 && (orbit.size() % 50 == 1 || orbit.size() == 11)) {
+        // after the first strain unit and every 5: the rate of dZ over the last strain unit, the
+        // fit rule's estimate, and the time left at most (to --t-max, at the pace since this
+        // run's start)
         const Point& back = orbit.back();
         const Point& before = orbit[orbit.size() > 10 ? orbit.size() - 11 : 0];
         const double rate = back.t > before.t ? (back.dZ - before.dZ) / (back.t - before.t) : 0.0;
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_max - sim.time());
-        std::fprintf(stderr, "W = %g R: t = %.10g  dZ = %.4f (%.4f W)  dX = %.4f  dZ rate %+.2e R per unit  elapsed %.0f s  "
-                     "left ~%.0f s at most\n", W, sim.time(), back.dZ, back.dZ / W, back.dX, rate, el, left);
+        char limit[128] = "";
+        if (rule == "fit" && estimate.valid)
+          std::snprintf(limit, sizeof limit, "  limit %.4f +- %.4f W (%.2f %%, asked %.2g %%)", estimate.value / W,
+                        estimate.error / W, 100 * estimate.error / std::abs(estimate.value), 100 * accuracy);
+        std::fprintf(stderr, "W = %g R: t = %.10g  dZ = %.4f (%.4f W)  dX = %.4f  dZ rate %+.2e R per unit%s  elapsed %.0f s  "
+                     "left ~%.0f s at most\n", W, sim.time(), back.dZ, back.dZ / W, back.dX, rate, limit, el, left);
       }
       if (stop_here && !stationary) return stop(), 0;
     }
@@ -412,18 +473,26 @@ int pair(const Args& args) {
       orbit_file.close();
       Point f = orbit.back();
       if (rule == "mean") f.dX = last_window.x_mean, f.dZ = last_window.z_mean;
+      if (rule == "fit") {  // the fitted limit with its error bar, or without an estimate the last dZ
+        if (estimate.valid) f.dZ = estimate.value;
+        dz_error = estimate.valid ? estimate.error : -1.0;
+      }
       std::ofstream t(table, std::ios::app);
       t.precision(8);
       t << W << "," << f.dZ << "," << f.dZ / W << "," << f.dX << "," << (f.dX > 0 ? 1 : f.dX < 0 ? -1 : 0) << "," << f.t << ","
-        << wall << "," << (stationary ? "yes" : "no") << "\n";
+        << wall << "," << (stationary ? "yes" : "no") << ",";
+      if (dz_error >= 0) t << dz_error;
+      t << "\n";
       char means[128] = "";
       if (rule == "mean")
         std::snprintf(means, sizeof means, " (means over the last %g strain units; dZ ranged over %.4f R)", window,
                       last_window.z_hi - last_window.z_lo);
       char corrected[96] = "";
       if (volume_correction > 0) std::snprintf(corrected, sizeof corrected, " (%ld corrections)", corrections_all);
-      std::printf("W = %g R: dZ0 = %.5f R = %.5f W, dX0 = %+.5f R after %.4g strain units (%s), %.0f s%s; volume error up to %.1e%s\n",
-                  W, f.dZ, f.dZ / W, f.dX, f.t, stationary ? "stationary" : "NOT stationary", wall, means, worst_volume, corrected);
+      char bar[96] = "";
+      if (dz_error >= 0) std::snprintf(bar, sizeof bar, " +- %.5f W", dz_error / W);
+      std::printf("W = %g R: dZ0 = %.5f R = %.5f W%s, dX0 = %+.5f R after %.4g strain units (%s), %.0f s%s; volume error up to %.1e%s\n",
+                  W, f.dZ, f.dZ / W, bar, f.dX, f.t, stationary ? "stationary" : "NOT stationary", wall, means, worst_volume, corrected);
     }
   }
   return 0;

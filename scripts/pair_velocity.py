@@ -2,8 +2,8 @@
 """The pair's relative velocity along the flow as a function of its separation.
 
 For one gap W, two cells start on the mid-plane (dX = 0) at each separation dZ of a list and run
-for --t strain units (bics pair with --dx0 0 and a stationarity tolerance it cannot meet, so every
-run goes to the time limit). After the shapes have relaxed (from --fit-from on) the script fits
+for --t strain units in the laterally unbounded gap (bics pair --box none --dx0 0, and the range
+rule at a tolerance it cannot meet, so every run goes to the time limit). After the shapes have relaxed (from --fit-from on) the script fits
 dZ(t) by a straight line and averages dX(t):
 
   dZdt   = d(dZ)/dt, the rate at which the pair separates (> 0) or closes (< 0);
@@ -92,7 +92,8 @@ def main():
         run = os.path.join(a.out, f"dz-{dz:g}")
         orbit = os.path.join(run, f"orbit-W{a.gap:.2f}.csv")
         if not os.path.exists(orbit) or float(list(csv.DictReader(open(orbit)))[-1]["t"]) < a.t - 1e-6:
-            cmd = [a.bics, "pair", "-o", run, "--gaps", f"{a.gap:g}", "--dz0", repr(dz / a.gap), "--dx0", "0",
+            cmd = [a.bics, "pair", "-o", run, "--box", "none", "--rule", "range", "--gaps", f"{a.gap:g}",
+                   "--dz0", repr(dz / a.gap), "--dx0", "0",
                    "--t-max", f"{a.t:g}", "--window", f"{a.t / 3:g}", "--tol", "1e-12", "--dx-rel", "0"]
             if a.ca:
                 cmd += ["--ca", a.ca]

@@ -33,6 +33,7 @@ add_executable(bics_tests
   scene/test_effects.cpp
   scene/test_fuzz.cpp
   io/test_checkpoint.cpp
+  diagnostics/test_relaxation.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bics_tests PRIVATE BICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -117,8 +118,12 @@ bics_expect("cli:pair-rigid-no-ca" 1 "do not apply to rigid spheres" pair --mode
 bics_expect("cli:pair-c-needs-skalak" 1 "--c is Skalak's area dilation; add --law skalak" pair --c 100)
 bics_expect("cli:pair-rigid-not-implicit" 1 "rigid spheres have no membrane to step implicitly" pair --model rigid --integrator ros2)
 bics_expect("cli:pair-bad-model" 1 "--model must be capsule, rbc or rigid" pair --model blob)
-bics_expect("cli:pair-bad-rule" 1 "--rule must be range or mean" pair --rule median)
-bics_expect("cli:pair-bad-dx-rel" 1 "--dx-rel must lie in" pair --dx-rel 1.5)
+bics_expect("cli:pair-bad-rule" 1 "--rule must be fit, range or mean" pair --rule median)
+bics_expect("cli:pair-fit-no-tol" 1 "--window, --tol and --dx-rel belong to --rule range or mean" pair --tol 1e-4)
+bics_expect("cli:pair-range-no-accuracy" 1 "--accuracy and --fit-window belong to --rule fit" pair --rule range --accuracy 0.01)
+bics_expect("cli:pair-bad-accuracy" 1 "--accuracy [(]the relative error bar of dZ0 asked for[)] must lie in" pair --accuracy 1)
+bics_expect("cli:pair-bad-box" 1 "--box takes two positive lengths Ly,Lz, e.g. 18,36, or none" pair --box 18)
+bics_expect("cli:pair-bad-dx-rel" 1 "--dx-rel must lie in" pair --rule range --dx-rel 1.5)
 
 # scripts: each exits non-zero on any failed check
 bics_case("cases:run-from" run_from.sh)

@@ -11,7 +11,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 fail() { echo "FAILED: $*"; exit 1; }
-opts="--gaps 3 --p 4 --window 0.5"
+opts="--gaps 3 --p 4 --box none --rule range --window 0.5"
 
 "$bics" pair -o full $opts --t-max 1.6 > full.log 2>&1 || { cat full.log; fail "the uninterrupted study"; }
 for f in pair.csv orbit-W3.00.csv scene-W3.00.toml state-W3.00.h5; do [ -s "full/$f" ] || fail "full/$f missing"; done
@@ -34,7 +34,7 @@ grep -q "unfinished W = 3.00 run with other options" p2.log || { cat p2.log; fai
 
 "$mpiexec" -n 2 --oversubscribe "$bics" pair -o part $opts --t-max 1.2 > p3.log 2>&1 || { cat p3.log; fail "continued at np = 2"; }
 grep -q "continuing from part/state-W3.00.h5 at t = 0.46" p3.log || { cat p3.log; fail "the continuation is announced"; }
-grep -q "^3,.*,1.2,.*,no$" part/pair.csv || { cat part/pair.csv; fail "the gap ends at t = 1.2, not stationary"; }
+grep -q "^3,.*,1.2,.*,no,[0-9.e-]*$" part/pair.csv || { cat part/pair.csv; fail "the gap ends at t = 1.2, not stationary"; }
 "$bics" pair -o part $opts --t-max 1.6 > p4.log 2>&1 || { cat p4.log; fail "continued with a raised --t-max"; }
 grep -q "continuing from part/state-W3.00.h5 at t = 1.2" p4.log || { cat p4.log; fail "a not stationary gap is continued"; }
 [ "$(wc -l < part/pair.csv)" -eq 2 ] || { cat part/pair.csv; fail "the continued gap's row replaces the old one"; }
@@ -47,4 +47,20 @@ paste -d, full/orbit-W3.00.csv part/orbit-W3.00.csv | awk -F, '
 cut -d, -f1-6,8 full/pair.csv > a.csv
 cut -d, -f1-6,8 part/pair.csv > b.csv
 diff a.csv b.csv > diff.log || { cat diff.log; fail "the continued gap's row differs from the uninterrupted one's"; }
+
+# the default rule (fit): its estimate and error bar continue as if uninterrupted. Started near
+# its distance, the pair's dZ stays within a quarter of the accuracy (1 %) over the windows, so
+# with a short fit window the first estimate (at t = 4: 2.5 windows of orbit and the estimate half
+# a window before) is the answer.
+fopts="--gaps 3 --p 4 --box none --dz0 1.87 --dx0 0.006 --fit-window 1 --t-max 6"
+"$bics" pair -o ffull $fopts > f1.log 2>&1 || { cat f1.log; fail "the uninterrupted fit-rule study"; }
+grep -Eq "^3,[0-9.]+,[0-9.]+,[-0-9.e]+,-?1,4,[0-9.]+,yes,0[.][0-9]+$" ffull/pair.csv ||
+  { cat ffull/pair.csv; fail "the fit rule stops at t = 4 with an error bar"; }
+grep -Eq "dZ0 = [0-9.]+ R = [0-9.]+ W [+]- 0[.][0-9]+ W, .* after 4 strain units [(]stationary[)]" f1.log ||
+  { cat f1.log; fail "the summary line gives the error bar"; }
+"$bics" pair -o fpart $fopts --max-steps 130 > f2.log 2>&1 || { cat f2.log; fail "the stopped fit-rule study"; }
+"$bics" pair -o fpart $fopts > f3.log 2>&1 || { cat f3.log; fail "the continued fit-rule study"; }
+cut -d, -f1-6,8,9 ffull/pair.csv > a.csv
+cut -d, -f1-6,8,9 fpart/pair.csv > b.csv
+diff a.csv b.csv > diff.log || { cat diff.log; fail "the continued fit-rule row differs from the uninterrupted one's"; }
 echo "pair_resume: all checks passed"

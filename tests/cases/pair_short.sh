@@ -17,22 +17,22 @@ in_range() {  # in_range VALUE LO HI WHAT
 }
 case "$case" in
   unbounded)
-    run --gaps 3 --t-max 0.3 --window 0.1
+    run --gaps 3 --box none --t-max 0.3 --rule range --window 0.1
     [ -s out/orbit-W3.00.csv ] || fail "no orbit file"
-    grep -Eq "W = 3 R: dZ0 = 3[.][0-9]+ R = 1[.]2[0-9]+ W, dX0 = [+]0[.]05[0-9]* R after 0[.]3 strain units [(]NOT stationary[)]" log ||
+    grep -Eq "W = 3 R: dZ0 = 3[.][0-9]+ R = 1[.]2[0-9]+ W [+]- 0[.][0-9]+ W, dX0 = [+]0[.]05[0-9]* R after 0[.]3 strain units [(]NOT stationary[)]" log ||
       fail "the summary line"
-    row | grep -q ',no$' || fail "pair.csv says the pair is not stationary"
+    row | grep -q ',no,[0-9.e-]*$' || fail "pair.csv says the pair is not stationary"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   periodic)
-    run --gaps 3 --box 9,16 --t-max 0.3 --window 0.1
+    run --gaps 3 --box 9,16 --t-max 0.3 --rule range --window 0.1
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   rigid)
-    run --model rigid --p 4 --gaps 3 --integrator heun --dt 0.1 --t-max 0.3 --window 0.1
+    run --model rigid --p 4 --gaps 3 --integrator heun --dt 0.1 --t-max 0.3 --rule range --window 0.1
     grep -Eq "W = 3 R: dZ0 = 3[.][0-9]+ R" log || fail "the summary line"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   skalak)
-    run --gaps 3 --law skalak --integrator ros2 --dt 0.02 --t-max 0.3 --window 0.1
-    grep -Eq "W = 3 R: dZ0 = 3[.][0-9]+ R = 1[.]2[0-9]+ W, dX0 = [+]0[.]05[0-9]* R after 0[.]3 strain units" log ||
+    run --gaps 3 --law skalak --integrator ros2 --dt 0.02 --t-max 0.3 --rule range --window 0.1
+    grep -Eq "W = 3 R: dZ0 = 3[.][0-9]+ R = 1[.]2[0-9]+ W [+]- 0[.][0-9]+ W, dX0 = [+]0[.]05[0-9]* R after 0[.]3 strain units" log ||
       fail "the summary line"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   mean-rule)
@@ -41,7 +41,7 @@ case "$case" in
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   volume-correction)
     # the cells' volumes restored whenever |dV/V0| passes 1e-5 (uncorrected: 3e-5 by t = 0.5)
-    run --gaps 3 --p 4 --t-max 0.5 --window 0.2 --volume-correction 1e-5
+    run --gaps 3 --p 4 --t-max 0.5 --rule range --window 0.2 --volume-correction 1e-5
     grep -Eq "volume error up to [0-9.]+e-06 [(][1-9][0-9]* corrections[)]" log || fail "the corrections are reported"
     awk -F, 'NR > 1 && ($4 > 1.2e-5 || $4 < -1.2e-5) { exit 1 }' out/orbit-W3.00.csv || fail "a volume error above 1.2e-5" ;;
   *) fail "unknown case" ;;
