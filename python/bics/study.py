@@ -12,6 +12,9 @@ OBS is a diagnostics.csv column with a rule:
     COL@mean(A,B)    the time average over [A, B]
     COL@slope(A,B)   the least-squares slope over [A, B] (a migration velocity: cell1_x@slope(2,4))
     COL@end          the value at the end of the run
+    COL@limit(L)     the limit the column relaxes to, fitted as bics pair --rule fit does with
+                     windows L, 1.5 L, 2 L (the run must cover 3 L; the fit's error bar is printed)
+    pair.dz0         a pair's stationary distance: dZ@limit(20)
 
 For each run it reports the value, its difference from the ladder's last run, the observed order
 between successive differences (with the parameter as the step size h, or 1/p for orders), a
@@ -34,6 +37,7 @@ import tomllib
 
 import numpy as np
 
+from . import relaxation
 from .errors import FormatError
 from .scene import Scene, value_text
 from .table import read_columns
@@ -76,15 +80,21 @@ def parse_values(text):
 # --- observables ------------------------------------------------------------------------------------
 
 OBS = re.compile(r"^(?P<col>[A-Za-z0-9_]+)@(?:t=(?P<t>[-0-9.eE+]+)|mean\((?P<ma>[-0-9.eE+]+),(?P<mb>[-0-9.eE+]+)\)"
-                 r"|slope\((?P<sa>[-0-9.eE+]+),(?P<sb>[-0-9.eE+]+)\)|(?P<end>end))$")
+                 r"|slope\((?P<sa>[-0-9.eE+]+),(?P<sb>[-0-9.eE+]+)\)|limit\((?P<lw>[0-9.eE+]+)\)|(?P<end>end))$")
+# named observables: what they stand for
+ALIASES = {"pair.dz0": "dZ@limit(20)"}
 
 
 def parse_observable(text):
-    m = OBS.match(text.strip())
+    m = OBS.match(ALIASES.get(text.strip(), text.strip()))
     if not m:
-        raise StudyError(f"--observe {text}: not COL@t=T, COL@mean(A,B), COL@slope(A,B) or COL@end "
-                         "(for instance cell1_D@t=5 or dZ@mean(20,30))")
+        raise StudyError(f"--observe {text}: not COL@t=T, COL@mean(A,B), COL@slope(A,B), COL@limit(L), COL@end "
+                         "or pair.dz0 (for instance cell1_D@t=5 or dZ@mean(20,30))")
     g = m.groupdict()
+    if g["lw"] is not None:
+        if not float(g["lw"]) > 0:
+            raise StudyError(f"--observe {text}: the fit window L of limit(L) must be positive")
+        return g["col"], "limit", (float(g["lw"]),)
     if g["t"] is not None:
         return g["col"], "t", (float(g["t"]),)
     if g["ma"] is not None:
@@ -100,6 +110,8 @@ def _label(obs):
         return f"{col}@t={args[0]:g}"
     if rule == "end":
         return f"{col}@end"
+    if rule == "limit":
+        return f"{col}@limit({args[0]:g})"
     return f"{col}@{rule}({args[0]:g},{args[1]:g})"
 
 
@@ -121,6 +133,8 @@ def check_column(col, scene, name):
 
 def latest_time(obs):
     col, rule, args = obs
+    if rule == "limit":
+        return 3.0 * args[0]  # the first estimate with an error bar
     return args[-1] if args else 0.0
 
 
@@ -131,6 +145,17 @@ def observe(cols, obs, where):
     t, v = cols["t"], cols[col]
     if rule == "end":
         return float(v[-1])
+    if rule == "limit":
+        # a window whose values stay within 0.25 % counts as its own limit, as in bics pair at
+        # its default accuracy
+        got = relaxation.limit(t, v, args[0], flat=0.0025 * abs(float(v[-1])))
+        if got is None:
+            raise StudyError(f"{where}: no limit of {col} with an error bar (the run must cover 3 x {args[0]:g} time "
+                             f"units, to t = {t[-1]:g} now, and {col} must relax: the fits saw no decay); run longer "
+                             "or use another observable")
+        print(f"bics study: {where}: {col}@limit({args[0]:g}) = {got[1]:.8g} +- {got[2]:.2g} (at t = {got[0]:g})",
+              file=sys.stderr)
+        return float(got[1])
     if args[-1] > t[-1] + 1e-9:
         raise StudyError(f"{where}: the run ends at t = {t[-1]:g}, before {args[-1]:g}")
     if rule == "t":

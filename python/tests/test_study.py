@@ -73,6 +73,9 @@ def test_heun_ladder_is_second_order(bics_binary, scene, tmp_path):
     ("numerics.dt=0.04,0.02", "cell1_D@t0.1", "not COL@t=T"),
     ("numerics.dt=0.04", "cell1_D@end", "two values or more"),
     ("p=4,6", "cell1_D@end", "give the table too"),
+    ("numerics.dt=0.04,0.02", "pair.dz0", "needs a scene of two cells"),
+    ("numerics.dt=0.04,0.02", "cell1_D@limit(1)", "an observable needs t = 3, the scene ends at t_end = 0.4"),
+    ("numerics.dt=0.04,0.02", "cell1_D@limit(0)", "the fit window L of limit(L) must be positive"),
 ])
 def test_refused_before_any_run(bics_binary, scene, tmp_path, vary, observe, message):
     r = study(bics_binary, str(scene), "--vary", vary, "--observe", observe, "-o", str(tmp_path / "s"))
@@ -91,3 +94,18 @@ def test_richardson_on_a_manufactured_ladder():
     p = [8, 16, 32]
     (q, e), = orders(p, [2.0 + 5.0 / x ** 3 for x in p], "numerics.p")
     assert q == pytest.approx(3.0, rel=1e-9) and e == pytest.approx(2.0, rel=1e-12)
+
+
+def test_limit_observable_on_a_manufactured_relaxation():
+    """COL@limit(L) and pair.dz0: the fitted limit of a relaxing column; a run too short for the
+    fits is refused with what to do."""
+    import numpy as np
+    from bics.study import StudyError, observe, parse_observable
+    t = 0.1 * np.arange(1001)
+    cols = {"t": t, "dZ": 5.6 + 0.4 * np.exp(-t / 30.0) + 0.002 * np.sin(2 * np.pi * t / 7.0)}
+    obs = parse_observable("pair.dz0")
+    assert obs == ("dZ", "limit", (20.0,))
+    assert abs(observe(cols, obs, "case") - 5.6) < 0.01
+    short = {"t": t[:500], "dZ": cols["dZ"][:500]}
+    with pytest.raises(StudyError, match="must cover 3 x 20 time units"):
+        observe(short, obs, "case")
