@@ -64,6 +64,7 @@ add_library(bics_core
   src/membrane/shen2018.cpp
   src/kernels/free_space.cpp
   src/kernels/blake.cpp
+  src/kernels/screened.cpp
   src/kernels/wall_scalars.cpp
   src/kernels/liron_mochon.cpp
   src/kernels/two_wall_exact.cpp

@@ -13,6 +13,7 @@ add_executable(bics_tests
   membrane/test_analytic.cpp
   kernels/test_blake.cpp
   kernels/test_two_wall.cpp
+  kernels/test_screened.cpp
   quadrature/test_singular.cpp
   quadrature/test_near.cpp
   solver/test_velocity.cpp
