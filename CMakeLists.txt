@@ -65,6 +65,7 @@ add_library(bics_core
   src/kernels/free_space.cpp
   src/kernels/blake.cpp
   src/kernels/screened.cpp
+  src/kernels/two_wall_spectral.cpp
   src/kernels/wall_scalars.cpp
   src/kernels/liron_mochon.cpp
   src/kernels/two_wall_exact.cpp
@@ -96,7 +97,7 @@ target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig:
 
 # ---- the command line -----------------------------------------------------------------
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
-               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/accuracy_green.cpp apps/accuracy_drag.cpp apps/accuracy_wall_grid.cpp apps/green.cpp apps/pair.cpp apps/probe.cpp
+               apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/accuracy_green.cpp apps/accuracy_drag.cpp apps/accuracy_wall_grid.cpp apps/accuracy_wall_spectral.cpp apps/green.cpp apps/pair.cpp apps/probe.cpp
                apps/check.cpp apps/run.cpp apps/help.cpp)
 target_link_libraries(bics PRIVATE bics_core bics_warnings nlohmann_json::nlohmann_json)
 # bics study runs the Python study tool of this source tree (python/bics/study.py)

@@ -16,6 +16,7 @@ int accuracy_capsule(const Args& args);
 int accuracy_green(const Args& args);
 int accuracy_drag(const Args& args);
 int accuracy_wall_grid(const Args& args);
+int accuracy_wall_spectral(const Args& args);
 int green(const Args& args);
 int check(const Args& args);
 int run(const Args& args);

@@ -118,6 +118,9 @@ const CommandHelp helps[] = {
      "               (a/l)^5 and Faxen's series (option --pmax P, default 8)\n"
      "  wall-grid    three capsules between two walls: the smooth wall part summed on grids\n"
      "               of order p ... p - 3 (numerics.wall_order), velocity change and seconds\n"
+     "  wall-spectral  the periodic two-wall smooth part by its Ewald-type split, mode by mode,\n"
+     "               against the table at 1e-10: xi, k_max, modes, error, seconds per pair\n"
+     "               (options --pairs N, --gap W, --box Ly,Lz)\n"
      "  --csv        machine-readable output (same columns as the table)\n"},
     {"green",
      "usage: bics green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--side 1|-1]\n"

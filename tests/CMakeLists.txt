@@ -14,6 +14,7 @@ add_executable(bics_tests
   kernels/test_blake.cpp
   kernels/test_two_wall.cpp
   kernels/test_screened.cpp
+  kernels/test_two_wall_spectral.cpp
   quadrature/test_singular.cpp
   quadrature/test_near.cpp
   solver/test_velocity.cpp
@@ -87,6 +88,7 @@ bics_expect("cli:accuracy-membrane" 0 "capsule:skalak-C1,load-max-rel,8," accura
 bics_expect("cli:accuracy-quadrature-bad-pmax" 1 "--pmax must lie in \\[8, 36\\]" accuracy quadrature --pmax 99)
 bics_expect("cli:accuracy-drag-bad-pmax" 1 "--pmax must lie in \\[4, 16\\]" accuracy drag --pmax 2)
 bics_expect("cli:accuracy-green" 0 "two-wall-fast,ns-per-tensor,(1e-06|9[.]9+[0-9]*e-07)," accuracy green --csv --pairs 10 --tolmin 1e-6)
+bics_expect("cli:accuracy-wall-spectral" 0 "two-wall-spectral,modes,1e-10,[0-9]+," accuracy wall-spectral --csv --pairs 4)
 bics_expect("cli:unknown-study" 1 "unknown" accuracy nosuchstudy)
 bics_expect("cli:green-target-in-wall" 1 "must lie in the fluid" green --walls one --source 1,0,0 --target -1,0,0)
 bics_expect("cli:green-bad-point" 1 "three comma-separated numbers" green --walls none --source 1,0 --target 0,0,0)

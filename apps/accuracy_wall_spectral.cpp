@@ -1,0 +1,82 @@
+// bics accuracy wall-spectral [--csv] [--pairs N] [--gap W] [--box Ly,Lz]
+//
+// The periodic two-wall smooth part (G_per minus the Stokeslet and both Blake images of the
+// nearest image) by the Ewald-type split of kernels/two_wall_spectral.hpp, summed mode by mode for
+// each pair, against the tabulated evaluator at 1e-10 (TwoWallKernel's smooth part plus
+// PeriodicTwoWall's other images; docs/walls.md): for tolerances 1e-4 ... 1e-10 the screening
+// parameter xi, the largest wavenumber and the number of modes, the largest error relative to the
+// pair's largest component over N pairs (a quarter with a point within 0.01 W of a wall, a quarter
+// with both, a quarter across the box's boundary), and the seconds per pair of this direct sum,
+// which is the reference for a fast sum over many points, not a fast evaluator itself.
+#include <chrono>
+#include <random>
+
+#include "bics/kernels/two_wall.hpp"
+#include "bics/kernels/two_wall_spectral.hpp"
+#include "bics/util/error.hpp"
+#include "commands.hpp"
+#include "parse.hpp"
+#include "table.hpp"
+
+namespace bics::app {
+
+int accuracy_wall_spectral(const Args& args) {
+  bool csv = false;
+  int pairs = 24;
+  double W = 3.0, Ly = 18.0, Lz = 36.0;
+  const std::string usage = "usage: bics accuracy wall-spectral [--csv] [--pairs N] [--gap W] [--box Ly,Lz]";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    auto value = [&]() -> const std::string& {
+      require(i + 1 < args.size(), args[i] + " needs a value; " + usage);
+      return args[++i];
+    };
+    if (args[i] == "--csv") csv = true;
+    else if (args[i] == "--pairs") pairs = int(parse_number("--pairs", value()));
+    else if (args[i] == "--gap") W = parse_number("--gap", value());
+    else if (args[i] == "--box") {
+      const Eigen::Vector3d b = parse_point("--box", value() + ",0");
+      Ly = b[0], Lz = b[1];
+    } else if (args[i].rfind("-", 0) == 0 && args[i].rfind("--", 0) != 0) {
+      i += petsc_option(args, i, "bics accuracy wall-spectral") - 1;
+    } else throw Error("bics accuracy wall-spectral: unknown argument '" + args[i] + "'; " + usage);
+  }
+  require(pairs >= 4 && pairs <= 10000, "--pairs must lie in [4, 10000]");
+  require(W >= 1 && W <= 20, "--gap must lie in [1, 20] (R)");
+  require(Ly > 0 && Lz > 0 && 0.5 * std::min(Ly, Lz) > 2.2 + 1e-9,
+          "--box: each side must exceed 4.4 R (cells of radius 1.1 and their images kept apart), e.g. 18,36");
+
+  kernels::TwoWallTable::Options to;
+  to.tol = 1e-10;
+  const kernels::TwoWallKernel base(W, to);
+  const kernels::PeriodicTwoWall per(base, Ly, Lz);
+  std::mt19937 gen(2026);
+  std::uniform_real_distribution<double> U(-1, 1), near(0.49, 0.5);
+  std::vector<Eigen::Vector3d> xs, ys;
+  std::vector<Eigen::Matrix3d> ref;
+  const double sy = 0.3 * Ly, sz = 0.2 * Lz;
+  for (int n = 0; n < pairs; ++n) {
+    Eigen::Vector3d x(0.49 * W * U(gen), sy * U(gen), sz * U(gen)), y(0.49 * W * U(gen), sy * U(gen), sz * U(gen));
+    if (n % 4 == 1) x[0] = (U(gen) < 0 ? -1 : 1) * near(gen) * W;
+    if (n % 4 == 2) x[0] = -near(gen) * W, y[0] = (U(gen) < 0 ? -1 : 1) * near(gen) * W;
+    if (n % 4 == 3) x[2] = 0.49 * Lz, y[2] = -0.47 * Lz + Lz;  // across z = Lz/2, the nearest image
+    xs.push_back(x), ys.push_back(y);
+    ref.push_back(base.smooth_tensor(x, y) + per.periodic_part(x, y));
+  }
+  AccuracyTable table(csv);
+  for (double tol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+    kernels::TwoWallSpectral::Options o;
+    o.tol = tol;
+    const kernels::TwoWallSpectral sp(W, Ly, Lz, o);
+    double err = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int n = 0; n < pairs; ++n)
+      err = std::max(err, (sp.smooth_tensor(xs[n], ys[n]) - ref[n]).cwiseAbs().maxCoeff() / ref[n].cwiseAbs().maxCoeff());
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / pairs;
+    table.add({"two-wall-spectral", "xi", tol, sp.xi(), err, s});
+    table.add({"two-wall-spectral", "k-max", tol, sp.k_max(), err, s});
+    table.add({"two-wall-spectral", "modes", tol, double(sp.modes()), err, s});
+  }
+  return 0;
+}
+
+}  // namespace bics::app
