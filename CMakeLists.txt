@@ -66,6 +66,7 @@ add_library(bics_core
   src/kernels/blake.cpp
   src/kernels/screened.cpp
   src/kernels/two_wall_spectral.cpp
+  src/kernels/two_wall_spectral_sum.cpp
   src/kernels/wall_scalars.cpp
   src/kernels/liron_mochon.cpp
   src/kernels/two_wall_exact.cpp

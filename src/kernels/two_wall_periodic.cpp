@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <sstream>
 
 #include "bics/kernels/two_wall.hpp"
+#include "bics/kernels/two_wall_spectral.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 #include "lagrange.hpp"
@@ -213,6 +215,20 @@ std::array<Eigen::Matrix3d, 3> PeriodicTwoWall::stress(const Eigen::Vector3d& y,
 
 PeriodicTwoWallKernel::PeriodicTwoWallKernel(double gap, const TwoWallTable::Options& opt, double Ly, double Lz)
     : base_(gap, opt), per_(base_, Ly, Lz), Ly_(Ly), Lz_(Lz) {}
+PeriodicTwoWallKernel::~PeriodicTwoWallKernel() = default;
+
+void PeriodicTwoWallKernel::enable_spectral_smooth(double tol) {
+  // the solver brings each source cell to its image nearest the target cell (by the cells'
+  // centres), so the points of any other image are at least half the shorter side less two cell
+  // radii away: 1.3 R bounds a capsule's and a red cell's (the Evans-Fung shape's 1.19 R)
+  TwoWallSpectral::Options o;
+  o.tol = tol;
+  o.min_image_distance = 0.5 * std::min(Ly_, Lz_) - 2.6;
+  require(o.min_image_distance > 1.0, "numerics.wall_smooth = \"spectral\" needs a box whose shorter side exceeds 7.2 R "
+                                      "(cells of radius 1.3 and their images apart); use wall_smooth = \"table\"");
+  spectral_ = std::make_unique<TwoWallSpectral>(base_.gap(), Ly_, Lz_, o);
+  sum_ = std::make_unique<TwoWallSpectralSum>(*spectral_, tol);
+}
 
 std::string PeriodicTwoWallKernel::name() const {
   std::ostringstream s;

@@ -120,15 +120,19 @@ Eigen::Matrix3d TwoWallSpectral::far_tensor(const Eigen::Vector3d& x, const Eige
     }
     sum += e * g;
   }
-  // k = 0: the limit of the parts without the Hele-Shaw dipole's -2 pi A k^ k^ (the periodic-pressure
-  // convention), extrapolated in k^2 from k = c, 2c, 3c; the lateral block is isotropic (tt)
-  const double c = 0.01;
-  const Mode m1 = far_mode(c, x[0], y[0]), m2 = far_mode(2 * c, x[0], y[0]), m3 = far_mode(3 * c, x[0], y[0]);
-  const double nn0 = 1.5 * m1.nn.real() - 0.6 * m2.nn.real() + 0.1 * m3.nn.real();
-  const double tt0 = 1.5 * m1.tt.real() - 0.6 * m2.tt.real() + 0.1 * m3.tt.real();
+  const auto [nn0, tt0] = zero_mode(x[0], y[0]);
   Eigen::Matrix3d H = sum.real();
   H(0, 0) += nn0, H(1, 1) += tt0, H(2, 2) += tt0;
   return H / (Ly_ * Lz_);
+}
+
+// k = 0: the limit of the parts without the Hele-Shaw dipole's -2 pi A k^ k^ (the periodic-pressure
+// convention), extrapolated in k^2 from k = c, 2c, 3c; the lateral block is isotropic (tt)
+std::pair<double, double> TwoWallSpectral::zero_mode(double xt, double xs) const {
+  const double c = 0.01;
+  const Mode m1 = far_mode(c, xt, xs), m2 = far_mode(2 * c, xt, xs), m3 = far_mode(3 * c, xt, xs);
+  return {1.5 * m1.nn.real() - 0.6 * m2.nn.real() + 0.1 * m3.nn.real(),
+          1.5 * m1.tt.real() - 0.6 * m2.tt.real() + 0.1 * m3.tt.real()};
 }
 
 Eigen::Matrix3d TwoWallSpectral::smooth_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y) const {

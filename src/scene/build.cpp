@@ -16,7 +16,11 @@ RunModel build(const Scene& s, MPI_Comm comm) {
     o.tol = s.numerics.kernel_tol;
     o.cache = s.numerics.kernel_cache;
     o.comm = comm;
-    if (s.lateral == "periodic") m.kernel = std::make_unique<kernels::PeriodicTwoWallKernel>(s.gap, o, s.box_y, s.box_z);
+    if (s.lateral == "periodic") {
+      auto k = std::make_unique<kernels::PeriodicTwoWallKernel>(s.gap, o, s.box_y, s.box_z);
+      if (s.numerics.wall_smooth == "spectral") k->enable_spectral_smooth(s.numerics.kernel_tol);
+      m.kernel = std::move(k);
+    }
     else m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap, o);
   }
   const int p = s.numerics.p, q = s.numerics.upsample * p;

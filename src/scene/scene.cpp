@@ -347,7 +347,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
 
   const Reader num(sub_table(root, "numerics", name), name, "[numerics]",
                    {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular", "kernel",
-                    "kernel_tol", "kernel_cache", "wall_order", "precondition_every", "volume_correction"},
+                    "kernel_tol", "kernel_cache", "wall_order", "wall_smooth", "precondition_every", "volume_correction"},
                    1);
   s.numerics.p = num.integer("p", 12, 4, 64);
   s.numerics.upsample = num.integer("upsample", 2, 1, 4);
@@ -367,6 +367,17 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.numerics.kernel_tol = num.number("kernel_tol", 1e-6, 1e-11, 1e-3, false);
   s.numerics.kernel_cache = num.text("kernel_cache", "");
   s.numerics.wall_order = num.integer("wall_order", s.numerics.p, 2, s.numerics.p);
+  s.numerics.wall_smooth = num.choice("wall_smooth", "table", {"table", "spectral"});
+  if (s.numerics.wall_smooth == "spectral") {
+    if (s.walls != "two" || s.lateral != "periodic")
+      num.fail("wall_smooth", "the spectral smooth part is for the periodic box between two walls ([domain] walls = \"two\", "
+                              "lateral = \"periodic\"); remove the key");
+    if (s.numerics.kernel == "exact") num.fail("wall_smooth", "applies to the fast kernel; remove kernel = \"exact\" or this key");
+    if (s.numerics.wall_order != s.numerics.p)
+      num.fail("wall_smooth", "the spectral smooth part is evaluated at the order-p points; remove wall_order or this key");
+    if (0.5 * std::min(s.box_y, s.box_z) - 2.6 <= 1.0)
+      num.fail("wall_smooth", "needs a box whose shorter side exceeds 7.2 R (cells and their images apart); use \"table\"");
+  }
   s.numerics.precondition_every = num.integer("precondition_every", 20, 0, 1000000);
   s.numerics.volume_correction = num.number("volume_correction", 0.0, 0.0, 1e-2);
   if (num.has("precondition_every") && !s.numerics.semi_implicit())
@@ -595,6 +606,7 @@ std::vector<std::pair<std::string, std::string>> definition(const Scene& s) {
     d.emplace_back("numerics.kernel", n.kernel);
     d.emplace_back("numerics.kernel_tol", num(n.kernel_tol));
     d.emplace_back("numerics.wall_order", std::to_string(n.wall_order));
+    if (n.wall_smooth != "table") d.emplace_back("numerics.wall_smooth", n.wall_smooth);
   }
   if (n.semi_implicit()) d.emplace_back("numerics.precondition_every", std::to_string(n.precondition_every));
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
@@ -643,6 +655,7 @@ std::string describe(const Scene& s) {
       o << ", no preconditioner";
   }
   if (s.numerics.wall_order != s.numerics.p) o << ", smooth wall part on the order-" << s.numerics.wall_order << " grid";
+  if (s.numerics.wall_smooth == "spectral") o << ", smooth wall part by its Ewald-type split (spectral)";
   if (s.numerics.volume_correction > 0)
     o << ", volume corrected above |dV/V0| = " << s.numerics.volume_correction;
   o << ", t_end = " << s.numerics.t_end << ", GMRES rtol " << s.numerics.gmres_rtol

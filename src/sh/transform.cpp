@@ -6,20 +6,11 @@
 #include <numbers>
 
 #include "bics/util/error.hpp"
+#include "bics/util/fftw.hpp"
 
 namespace bics::sh {
 
-struct ShTransform::Fft {
-  double* real = nullptr;
-  fftw_complex* half = nullptr;
-  fftw_plan r2c = nullptr, c2r = nullptr;
-  ~Fft() {
-    if (r2c) fftw_destroy_plan(r2c);
-    if (c2r) fftw_destroy_plan(c2r);
-    fftw_free(real);
-    fftw_free(half);
-  }
-};
+struct ShTransform::Fft : util::FftwPair {};
 
 ShTransform::ShTransform(int p) : grid_(p), nhalf_(grid_.nlon() / 2 + 1), fft_(std::make_unique<Fft>()) {
   const int nlat = grid_.nlat(), nlon = grid_.nlon();

@@ -1,5 +1,7 @@
 #include "terms.hpp"
 
+#include "bics/kernels/two_wall_spectral.hpp"
+
 #include <numbers>
 
 #include "bics/util/log.hpp"
@@ -175,6 +177,42 @@ class WallSmooth final : public Term {
     u += acc * inv8pi;
   }
 };
+
+// The walls' smooth part by the Ewald-type split (kernels/two_wall_spectral.hpp): the single
+// layer's field H of all sources at once (a non-uniform FFT along the walls, Chebyshev nodes
+// across), read at each cell's points, minus the near image's screened singularities D^F pair by
+// pair; the double layer by the table, as WallSmooth.
+class WallSmoothSpectral final : public Term {
+ public:
+  explicit WallSmoothSpectral(const kernels::TwoWallSpectralSum& sum) : sum_(sum) {}
+  std::string name() const override { return "walls, smooth part (spectral)"; }
+  unsigned grids() const override { return grid_bit(kOrderP); }
+  void prepare(const Context&, const Cells& cells, const Density& d) const override {
+    if (d.layer != Layer::single) return;
+    log::Scope scope(log::event("WallSmoothSpectral"));
+    field_ = sum_.spread(cells.grid[kOrderP].y, d.q[kOrderP]);
+  }
+  void add(const Context& ctx, const Cells& cells, const Density& d, std::size_t i, Points& u) const override {
+    if (d.layer != Layer::single) return table_.add(ctx, cells, d, i, u);
+    log::Scope scope(log::event("WallSmoothSpectral"));
+    const int gi = cells.first_global + int(i);
+    const SourceGrid& g = cells.grid[kOrderP];
+    const Points& x = cells.xt[i];
+    Points acc = Points::Zero(x.rows(), 3);
+    sum_.interpolate(field_, x, acc);
+    for_each_source_block(g.owner, [&](int gj, auto rows) {
+      if (d.skip(cells, gj)) return;
+      const Points y = g.y(rows, Eigen::all).rowwise() + ctx.shift(cells, gi, gj);
+      sum_.subtract_near(x, y, d.q[kOrderP](rows, Eigen::all), acc);
+    });
+    u += acc * inv8pi;
+  }
+
+ private:
+  const kernels::TwoWallSpectralSum& sum_;
+  WallSmooth table_;
+  mutable kernels::TwoWallSpectralSum::Field field_;
+};
 }  // namespace
 
 Eigen::RowVector3d Context::shift(const Cells& cells, int gi, int gj) const {
@@ -198,7 +236,8 @@ std::vector<std::unique_ptr<Term>> make_terms(const kernels::Kernel& kernel, con
   if (d.near_singular) t.push_back(std::make_unique<NearSingular>());
   if (split) {
     t.push_back(std::make_unique<WallImages>());
-    t.push_back(std::make_unique<WallSmooth>());
+    if (kernel.spectral_smooth()) t.push_back(std::make_unique<WallSmoothSpectral>(*kernel.spectral_smooth()));
+    else t.push_back(std::make_unique<WallSmooth>());
   } else if (kernel.has_regular_part()) {
     t.push_back(std::make_unique<SelfRegular>());
   }

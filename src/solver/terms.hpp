@@ -95,6 +95,9 @@ class Term {
   virtual std::string name() const = 0;
   /// The grids (bits of grid_bit) on which this term needs sources and densities.
   virtual unsigned grids() const { return 0; }
+  /// Before the cells' add: what a term makes once from all sources of this density (a fast sum's
+  /// field); nothing by default.
+  virtual void prepare(const Context&, const Cells&, const Density&) const {}
   /// u += this term's velocity at the order-p points of this rank's cell i.
   virtual void add(const Context& ctx, const Cells& cells, const Density& density, std::size_t i, Points& u) const = 0;
 };

@@ -208,6 +208,7 @@ Density VelocitySolver::density(const Cells& cells, Layer layer, std::vector<sh:
 std::vector<Points> VelocitySolver::layer_potential(const Cells& cells, const Density& density) const {
   const detail::Context ctx{kernel_, d_, tp_, tq_, tnear_, tw_, singular_};
   std::vector<Points> u(cells.on_p.size());
+  for (const auto& t : terms_) t->prepare(ctx, cells, density);
   for (std::size_t i = 0; i < u.size(); ++i) {
     u[i] = Points::Zero(cells.npts_p, 3);
     for (const auto& t : terms_) t->add(ctx, cells, density, i, u[i]);

@@ -87,3 +87,43 @@ TEST_CASE("Two-wall spectral: periodic and reciprocal", "[kernels][spectral]") {
   const Matrix3d g = sp.smooth_tensor(x, y);
   CHECK((sp.smooth_tensor(y, x).transpose() - g).cwiseAbs().maxCoeff() < 1e-12 * g.cwiseAbs().maxCoeff());
 }
+
+TEST_CASE("Two-wall spectral: the fast sum over many points against the pairs' direct sums", "[kernels][spectral][slow]") {
+  // two clusters like two cells 5.6 R apart along the flow, one near a wall; the sum of the
+  // per-pair smooth part (mode by mode) as the reference
+  const double W = 3.0, Ly = 18.0, Lz = 36.0;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int n = 24;
+  Points p(n, 3), q(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double cz = i < n / 2 ? -2.8 : 2.8, cx = i < n / 2 ? 0.3 : -0.45;  // within 0.05 R of a wall
+    Vector3d d(u(rng), u(rng), u(rng));
+    d *= 0.95 / std::max(1.0, d.norm());
+    p.row(i) = Vector3d(cx + d[0], d[1], cz + d[2]).transpose();
+    q.row(i) = Vector3d(u(rng), u(rng), u(rng)).transpose();
+  }
+  // the paper's capsule box at two tolerances, and its red-cell box 12 x 27, whose nearer images
+  // (as the solver sets it up: d = 6 - 2.6) make xi larger
+  struct Case {
+    double tol, Ly, Lz, d;
+  };
+  for (const Case& cs : {Case{1e-6, Ly, Lz, 0.0}, Case{1e-8, Ly, Lz, 0.0}, Case{1e-6, 12.0, 27.0, 3.4}}) {
+    const double tol = cs.tol;
+    TwoWallSpectral::Options o;
+    o.tol = tol;
+    o.min_image_distance = cs.d;
+    const TwoWallSpectral sp(W, cs.Ly, cs.Lz, o);
+    Points ref = Points::Zero(n, 3);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) ref.row(i) += (sp.smooth_tensor(p.row(i).transpose(), p.row(j).transpose()) * q.row(j).transpose()).transpose();
+    const TwoWallSpectralSum sum(sp, tol);
+    Points got = Points::Zero(n, 3);
+    sum.add_periodic(p, p, q, got);
+    sum.subtract_near(p, p, q, got);
+    const double err = (got - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+    INFO("tol " << tol << ": " << sum.nodes() << " nodes, grid " << sum.grid_y() << " x " << sum.grid_z() << ", setup "
+                << sum.setup_seconds() << " s, error " << err);
+    CHECK(err <= tol);
+  }
+}

@@ -193,3 +193,57 @@ TEST_CASE("A periodic box between two walls: the velocities are continuous as a 
     CHECK(jump < smooth + 2e-6);
   }
 }
+
+namespace {
+// the velocities of a scene with the table's and with the spectral smooth wall part: the largest
+// difference relative to the largest velocity
+double spectral_against_table(const std::string& text, bool deform_all) {
+  auto velocities = [&](const std::string& extra) {
+    std::string t = text;
+    t.replace(t.find("[numerics]\n"), 11, "[numerics]\n" + extra);
+    const scene::Scene s = scene::parse_scene(t, "spectral.toml");
+    scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
+    std::vector<sh::ShVector> x = m.initial;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (deform_all || i == 1) x[i] = surface::shapes::smoothly_deformed(x[i], 0.05);
+    return m.model->velocity(x);
+  };
+  const auto a = velocities(""), b = velocities("wall_smooth = \"spectral\"\n");
+  double d = 0, m = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      d = std::max(d, (a[i][c].c - b[i][c].c).cwiseAbs().maxCoeff());
+      m = std::max(m, a[i][c].c.cwiseAbs().maxCoeff());
+    }
+  return d / m;
+}
+}  // namespace
+
+TEST_CASE("A periodic box between two walls: the spectral smooth part gives the table's velocities",
+          "[solver][walls][slow]") {
+  // W = 3, box 18 x 36, kernel tolerance 1e-6 for both evaluators: two loaded capsules 2.6 R apart
+  // across the box's boundary, one 0.1 R from a wall (p = 6); a rigid sphere and a loaded drop with
+  // viscosity ratio 5 (p = 4; GMRES with the single layer's smooth part spectral and the double
+  // layer's from the table)
+  const std::string box = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [18.0, 36.0]\n";
+  const struct {
+    const char* what;
+    std::string cells;
+    bool deform_all;
+  } cases[] = {
+      {"capsules",
+       "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.4, 0.0, 16.7]\n"
+       "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.4, 0.5, -16.7]\n"
+       "[numerics]\np = 6\nkernel_tol = 1e-6\n",
+       true},
+      {"rigid sphere and drop",
+       "[[cell]]\nmodel = \"rigid\"\ncenter = [-0.05, 0.0, -1.4]\n"
+       "[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 5.0\ncenter = [0.05, 0.0, 1.4]\n"
+       "[numerics]\np = 4\ngmres_rtol = 1e-10\nkernel_tol = 1e-6\n",
+       false}};
+  for (const auto& c : cases) {
+    const double e = spectral_against_table(box + c.cells, c.deform_all);
+    INFO(c.what << ": " << e);
+    CHECK(e < 1e-6);
+  }
+}

@@ -19,6 +19,8 @@ namespace bics::kernels {
 /// n points or vectors, one per row.
 using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
+class TwoWallSpectralSum;
+
 class Kernel {
  public:
   virtual ~Kernel() = default;
@@ -48,6 +50,9 @@ class Kernel {
   /// Laterally periodic kernels: the lattice vector L that makes d - L shortest (d = target - source);
   /// the solver adds it to a source cell's points for its near-field parts. Zero otherwise.
   virtual Eigen::Vector3d lattice_shift(const Eigen::Vector3d&) const { return Eigen::Vector3d::Zero(); }
+  /// The fast sum of the smooth part by its Ewald-type split, where the kernel has one enabled
+  /// (the periodic box between two walls, numerics.wall_smooth = "spectral"); null otherwise.
+  virtual const TwoWallSpectralSum* spectral_smooth() const { return nullptr; }
 };
 
 /// Unbounded fluid: G = S, T = T_free, no regular remainder.

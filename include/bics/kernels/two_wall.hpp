@@ -216,6 +216,8 @@ class PeriodicTwoWall {
 
 namespace bics::kernels {
 
+class TwoWallSpectral;
+
 /// The periodic two-wall kernel for the solver, single and double layer. Its images and smooth
 /// parts are those of the given pair of points; the solver shifts each source cell to its image
 /// nearest the target cell (lattice_shift).
@@ -236,11 +238,18 @@ class PeriodicTwoWallKernel : public Kernel {
   double wall_distance(const Eigen::Vector3d& x) const override { return base_.wall_distance(x); }
   const PeriodicTwoWall& periodic() const { return per_; }
   Eigen::Vector3d lattice_shift(const Eigen::Vector3d& d) const override;
+  /// Sum the single layer's smooth part by the Ewald-type split at tolerance tol from now on
+  /// (kernels/two_wall_spectral.hpp); the double layer keeps the table.
+  void enable_spectral_smooth(double tol);
+  const TwoWallSpectralSum* spectral_smooth() const override { return sum_.get(); }
+  ~PeriodicTwoWallKernel() override;
 
  private:
   TwoWallKernel base_;
   PeriodicTwoWall per_;
   double Ly_, Lz_;
+  std::unique_ptr<TwoWallSpectral> spectral_;
+  std::unique_ptr<TwoWallSpectralSum> sum_;
 };
 
 }  // namespace bics::kernels

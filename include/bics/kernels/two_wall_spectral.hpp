@@ -14,6 +14,7 @@
 // many points, which is still to come); H^(0) follows the periodic-pressure convention.
 #include <Eigen/Core>
 #include <complex>
+#include <utility>
 #include <vector>
 
 namespace bics::kernels {
@@ -40,8 +41,14 @@ class TwoWallSpectral {
   /// G_per(x, y) - D(x - y): the periodic smooth part for a source y at its image nearest x
   Eigen::Matrix3d smooth_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y) const;
 
+  /// H^'s term k = 0 at a pair of heights: its nn entry and its (isotropic) lateral entry
+  std::pair<double, double> zero_mode(double xt, double xs) const;
+
   double xi() const { return xi_; }
   double k_max() const { return k_max_; }
+  double gap() const { return W_; }
+  double box_y() const { return Ly_; }
+  double box_z() const { return Lz_; }
   int modes() const { return int(modes_.size()); }
 
  private:
@@ -50,6 +57,66 @@ class TwoWallSpectral {
     double ky, kz;
   };
   std::vector<Wave> modes_;  // k != 0 with |k| <= k_max
+};
+
+}  // namespace bics::kernels
+
+#include <memory>
+
+#include "bics/kernels/kernel.hpp"
+
+namespace bics::kernels {
+
+/// The sum over many points of TwoWallSpectral's smooth part: H by Chebyshev interpolation across
+/// the gap (its transform at nx nodes per mode, tabulated once) and a non-uniform FFT along the
+/// walls (Gaussian gridding, Greengard & Lee 2004, on FFTW), the near image's D^F over pairs of
+/// points in closed form.
+class TwoWallSpectralSum {
+ public:
+  /// nx: Chebyshev nodes across the gap (0: from the tolerance)
+  explicit TwoWallSpectralSum(const TwoWallSpectral& sp, double tol, int nx = 0);
+  ~TwoWallSpectralSum();
+  /// H's field of the sources y with densities q, on the grid: made once, read at any targets
+  struct Field {
+    std::vector<double> grid;  // per target node and component, the inverse transform on the grid
+  };
+  Field spread(const Points& y, const Points& q) const;
+  /// u_i += the field at the targets x
+  void interpolate(const Field& f, const Points& x, Points& u) const;
+  /// u_i += sum_j H(x_i, y_j) q_j over all targets and sources (periodic: any images of them)
+  void add_periodic(const Points& x, const Points& y, const Points& q, Points& u) const { interpolate(spread(y, q), x, u); }
+  /// u_i -= sum_j D^F(x_i - y_j) q_j, the sources y at their images nearest the targets
+  void subtract_near(const Points& x, const Points& y, const Points& q, Points& u) const;
+  int nodes() const { return nx_; }
+  int grid_y() const { return mry_; }
+  int grid_z() const { return mrz_; }
+  double setup_seconds() const { return setup_seconds_; }
+
+ private:
+  const TwoWallSpectral& sp_;
+  int nx_, my_, mz_, mry_, mrz_, msp_;
+  double W_, Ly_, Lz_, tau_y_, tau_z_, setup_seconds_ = 0.0;
+  std::vector<double> xa_, wa_;  // Chebyshev nodes and barycentric weights
+  struct HalfMode {
+    int a, c, m;  // mode (a, c), c >= 0, and its |k| in the table (-1: k = 0)
+    double ky, kz, deconv;
+  };
+  std::vector<HalfMode> modes_;
+  std::vector<TwoWallSpectral::Mode> table_;  // [m][a][b]
+  std::vector<double> nn0_, tt0_;             // k = 0: [a][b]
+  struct Fft;
+  std::unique_ptr<Fft> fft_;
+  void lagrange(double x, double* l) const;
+  void kernel_1d(double t, int n, double tau, int& i0, double* g) const;
+  struct Stencil {
+    explicit Stencil(int w) : gy(w), gz(w), jy(w), jz(w) {}
+    std::vector<double> gy, gz;
+    std::vector<int> jy, jz;
+  };
+  void make_stencil(double py, double pz, Stencil& st) const;
+  static double wrap_(double v, double L);
+  void add_screened(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& q, double sign,
+                    Eigen::Vector3d& u) const;
 };
 
 }  // namespace bics::kernels
