@@ -2,7 +2,7 @@
 //           [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q]
 //           [--integrator rk4|heun|semi-implicit|ros2] [--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T]
 //           [--rule fit|range|mean] [--accuracy A] [--fit-window L] [--window T] [--tol V] [--dx-rel X]
-//           [--box Ly,Lz|none] [--volume-correction E] [--max-steps N]
+//           [--box Ly,Lz|none] [--wall-smooth table|spectral] [--volume-correction E] [--max-steps N]
 //
 // The pair-interaction study between two walls. For each gap W two cells start on the mid-plane:
 // capsules (reduced volume 0.98, neo-Hookean or Skalak with area dilation C, capillary number CA in
@@ -52,7 +52,8 @@ const char* pair_usage =
     "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
     "[--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q] [--integrator rk4|heun|semi-implicit|ros2] "
     "[--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--rule fit|range|mean] [--accuracy A] [--fit-window L] "
-    "[--window T] [--tol V] [--dx-rel X] [--box Ly,Lz|none] [--volume-correction E] [--max-steps N]";
+    "[--window T] [--tol V] [--dx-rel X] [--box Ly,Lz|none] [--wall-smooth table|spectral] [--volume-correction E] "
+    "[--max-steps N]";
 
 std::vector<double> parse_list(const std::string& key, const std::string& v) {
   std::vector<double> out;
@@ -112,6 +113,7 @@ int pair(const Args& args) {
   long max_steps = -1;  // --max-steps: stop after that many steps, with the gap's state saved
   double volume_correction = 0.0;  // --volume-correction: the scene's volume_correction (0: none)
   std::vector<double> box;
+  std::string wall_smooth;  // --wall-smooth; empty: spectral in boxes whose shorter side is 16 R or more
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -146,6 +148,7 @@ int pair(const Args& args) {
       else box = parse_list(a, v), unbounded = false;
     }
     else if (a == "--volume-correction") volume_correction = parse_value(a, value());
+    else if (a == "--wall-smooth") wall_smooth = value();
     else if (a == "--max-steps") max_steps = long(parse_value(a, value()));
     else if (a.rfind("--", 0) == 0 || a == "-h") throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
     else if (a[0] == '-') i += petsc_option(args, i, "bics pair") - 1;
@@ -188,6 +191,13 @@ int pair(const Args& args) {
   require(box.empty() || (box.size() == 2 && box[0] > 0 && box[1] > 0), "--box takes two positive lengths Ly,Lz, e.g. 18,36, or none");
   // the paper's periodic boxes: 18 R x 36 R for capsules (and the rigid control), 12 R x 27 R for RBCs
   if (box.empty() && !unbounded) box = model == "rbc" ? std::vector<double>{12.0, 27.0} : std::vector<double>{18.0, 36.0};
+  // the smooth wall part by its Ewald-type split where it pays: its setup grows as the box shrinks
+  // (docs/walls.md); the table otherwise
+  require(wall_smooth.empty() || wall_smooth == "table" || wall_smooth == "spectral",
+          "--wall-smooth must be table or spectral (got '" + wall_smooth + "')");
+  require(wall_smooth != "spectral" || !box.empty(), "--wall-smooth spectral needs a periodic box; remove --box none or it");
+  if (wall_smooth.empty())
+    wall_smooth = !box.empty() && std::min(box[0], box[1]) >= 16.0 && wall_order == 0 ? "spectral" : "table";
 
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0;
@@ -219,6 +229,7 @@ int pair(const Args& args) {
     // GMRES: rigid spheres' velocity solve (1e-10 unless given), the semi-implicit stages (the scene's 1e-8)
     if (model == "rigid" || rtol_given) sc << "gmres_rtol = " << gmres_rtol << "\n";
     if (wall_order > 0) sc << "wall_order = " << wall_order << "\n";
+    if (wall_smooth == "spectral") sc << "wall_smooth = \"spectral\"\n";
     if (precondition_every > 0) sc << "precondition_every = " << precondition_every << "\n";
     if (volume_correction > 0) sc << "volume_correction = " << volume_correction << "\n";
     return sc.str();

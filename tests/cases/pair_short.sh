@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Short bics pair studies, one per CASE; every check fails the test by its exit status.
 #   pair_short.sh BICS MPIEXEC SOURCE_DIR CASE
-#   CASE: unbounded, periodic, rigid, skalak, mean-rule, volume-correction
+#   CASE: unbounded, periodic, default-box, rigid, skalak, mean-rule, volume-correction
 set -euo pipefail
 bics=$1
 case=$4
@@ -25,6 +25,13 @@ case "$case" in
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   periodic)
     run --gaps 3 --box 9,16 --t-max 0.3 --rule range --window 0.1
+    grep -q 'wall_smooth' out/scene-W3.00.toml && fail "a box 9 x 16 keeps the table"
+    in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
+  default-box)
+    # the paper's box by default, and in it the smooth wall part by its Ewald-type split
+    run --gaps 3 --p 4 --t-max 0.3 --rule range --window 0.1
+    grep -q 'box = \[18, 36\]' out/scene-W3.00.toml || fail "the default box is 18 x 36"
+    grep -q 'wall_smooth = "spectral"' out/scene-W3.00.toml || fail "the default box uses the spectral smooth part"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   rigid)
     run --model rigid --p 4 --gaps 3 --integrator heun --dt 0.1 --t-max 0.3 --rule range --window 0.1
