@@ -97,7 +97,7 @@ const CommandHelp helps[] = {
      "  --box Ly,Lz|none  the periodic box (default the paper's: 18,36 for capsules and rigid\n"
      "                    spheres, 12,27 for RBCs; dZ by minimum image), none: an unbounded gap\n"
      "  --wall-smooth S   the walls' smooth part: spectral (its Ewald-type split; the default in\n"
-     "                    boxes whose shorter side is 16 R or more) or table\n"
+     "                    boxes whose shorter side is 12 R or more) or table\n"
      "  --volume-correction E  restore a cell's volume (a uniform normal shift) when |dV/V0|\n"
      "                    exceeds E (default 0: never; 1e-4 for long semi-implicit runs)\n"
      "  --max-steps N     stop after N steps, the gap's state saved (for batch jobs)\n"

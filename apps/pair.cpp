@@ -113,7 +113,7 @@ int pair(const Args& args) {
   long max_steps = -1;  // --max-steps: stop after that many steps, with the gap's state saved
   double volume_correction = 0.0;  // --volume-correction: the scene's volume_correction (0: none)
   std::vector<double> box;
-  std::string wall_smooth;  // --wall-smooth; empty: spectral in boxes whose shorter side is 16 R or more
+  std::string wall_smooth;  // --wall-smooth; empty: spectral in boxes whose shorter side is 12 R or more
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -197,7 +197,7 @@ int pair(const Args& args) {
           "--wall-smooth must be table or spectral (got '" + wall_smooth + "')");
   require(wall_smooth != "spectral" || !box.empty(), "--wall-smooth spectral needs a periodic box; remove --box none or it");
   if (wall_smooth.empty())
-    wall_smooth = !box.empty() && std::min(box[0], box[1]) >= 16.0 && wall_order == 0 ? "spectral" : "table";
+    wall_smooth = !box.empty() && std::min(box[0], box[1]) >= 12.0 ? "spectral" : "table";
 
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0;

@@ -17,26 +17,45 @@ constexpr cd I(0.0, 1.0);
 // (1/(2 pi)) int dkn e^(i kn delta) 8 pi sym w/q^2, the lateral transform at height difference delta
 // of the screened singularity whose three-dimensional transform is -sym chi^ (chi^ = -8 pi w/q^2).
 // The trapezoid rule converges like exp(-2 pi k/dk) (the double poles at kn = +-i k) and the
-// Gaussian ends the range.
+// Gaussian ends the range. The nodes and weights depend on k only (Nodes, made once per k); the
+// phases e^(i j dk delta) by recurrence, the terms +j and -j together.
+struct Nodes {
+  double dk = 0.0;
+  std::vector<double> kn, q, w;  // j = 0 ... n
+  Nodes(double k, double xi) {
+    const double a = 1.0 / (4.0 * xi * xi);
+    dk = std::min(k, xi) / 6.0;
+    const int n = int(std::ceil(2.0 * xi * std::sqrt(46.0) / dk));
+    for (int j = 0; j <= n; ++j) {
+      const double x = j * dk, qq = k * k + x * x;
+      kn.push_back(x), q.push_back(qq), w.push_back(4.0 * dk * (1.0 + a * qq) * std::exp(-a * qq) / (qq * qq));
+    }
+  }
+};
+
 template <class Sym>
-TwoWallSpectral::Mode transform(double k, double xi, double delta, const Sym& sym) {
-  const double a = 1.0 / (4.0 * xi * xi);
-  const double dk = std::min(k, xi) / 6.0, cut = 2.0 * xi * std::sqrt(46.0);
-  const int n = int(std::ceil(cut / dk));
+TwoWallSpectral::Mode transform(const Nodes& nd, double delta, const Sym& sym) {
   TwoWallSpectral::Mode m{};
-  for (int j = -n; j <= n; ++j) {
-    const double kn = j * dk, q = k * k + kn * kn;
-    const double w = 4.0 * dk * (1.0 + a * q) * std::exp(-a * q) / (q * q);
-    const cd e = std::polar(w, kn * delta);
-    TwoWallSpectral::Mode s = sym(kn, q);
-    m.nn += e * s.nn, m.nk += e * s.nk, m.kn += e * s.kn, m.kk += e * s.kk, m.tt += e * s.tt;
+  const cd step = std::polar(1.0, nd.dk * delta);
+  cd e = 1.0;
+  for (std::size_t j = 0; j < nd.kn.size(); ++j) {
+    const TwoWallSpectral::Mode p = sym(nd.kn[j], nd.q[j]);
+    if (j == 0) {
+      m.nn += nd.w[0] * p.nn, m.nk += nd.w[0] * p.nk, m.kn += nd.w[0] * p.kn, m.kk += nd.w[0] * p.kk, m.tt += nd.w[0] * p.tt;
+    } else {
+      const TwoWallSpectral::Mode r = sym(-nd.kn[j], nd.q[j]);
+      const cd ep = nd.w[j] * e, em = nd.w[j] * std::conj(e);
+      m.nn += ep * p.nn + em * r.nn, m.nk += ep * p.nk + em * r.nk, m.kn += ep * p.kn + em * r.kn;
+      m.kk += ep * p.kk + em * r.kk, m.tt += ep * p.tt + em * r.tt;
+    }
+    e *= step;
   }
   return m;
 }
 
 // the screened Stokeslet: sym = -(-q delta + kappa kappa), kappa = (kn, k, 0)
-TwoWallSpectral::Mode stokeslet_mode(double k, double xi, double delta) {
-  return transform(k, xi, delta, [k](double kn, double q) {
+TwoWallSpectral::Mode stokeslet_mode(const Nodes& nd, double k, double delta) {
+  return transform(nd, delta, [k](double kn, double q) {
     return TwoWallSpectral::Mode{k * k, -kn * k, -kn * k, kn * kn, q};
   });
 }
@@ -45,9 +64,9 @@ TwoWallSpectral::Mode stokeslet_mode(double k, double xi, double delta) {
 // target at height x: from B^ = [q delta_ik - kappa_i kappa_k + 2 h M_k (-(h/2) q kappa_i kappa_k
 // + i q kappa_k delta_i3 - i kappa_i kappa_k kappa_3)] chi^ (screened.hpp's operators), phase at
 // x + h (the mirror point)
-TwoWallSpectral::Mode image_mode(double k, double xi, double h, double x) {
+TwoWallSpectral::Mode image_mode(const Nodes& nd, double k, double h, double x) {
   const double k2 = k * k, h2 = h * h;
-  return transform(k, xi, x + h, [=](double kn, double q) {
+  return transform(nd, x + h, [=](double kn, double q) {
     TwoWallSpectral::Mode s;
     s.nn = -(k2 + h2 * q * kn * kn - 2.0 * I * h * kn * k2);
     s.kk = -(kn * kn - h2 * q * k2 - 2.0 * I * h * k2 * kn);
@@ -79,19 +98,35 @@ TwoWallSpectral::TwoWallSpectral(double W, double Ly, double Lz, const Options& 
     }
 }
 
+struct TwoWallSpectral::Quadrature : Nodes {
+  using Nodes::Nodes;
+};
+
+std::shared_ptr<const TwoWallSpectral::Quadrature> TwoWallSpectral::quadrature(double k) const {
+  return std::make_shared<const Quadrature>(k, xi_);
+}
+
 TwoWallSpectral::Mode TwoWallSpectral::screened_images(double k, double xt, double xs) const {
-  Mode m = stokeslet_mode(k, xi_, xt - xs);
-  add(m, image_mode(k, xi_, xs + 0.5 * W_, xt + 0.5 * W_));        // lower wall: normal +x
-  add(m, image_mode(k, xi_, 0.5 * W_ - xs, 0.5 * W_ - xt), -1.0);  // upper wall: normal -x
+  return screened_images(*quadrature(k), k, xt, xs);
+}
+
+TwoWallSpectral::Mode TwoWallSpectral::screened_images(const Quadrature& nd, double k, double xt, double xs) const {
+  Mode m = stokeslet_mode(nd, k, xt - xs);
+  add(m, image_mode(nd, k, xs + 0.5 * W_, xt + 0.5 * W_));        // lower wall: normal +x
+  add(m, image_mode(nd, k, 0.5 * W_ - xs, 0.5 * W_ - xt), -1.0);  // upper wall: normal -x
   return m;
 }
 
 TwoWallSpectral::Mode TwoWallSpectral::far_mode(double k, double xt, double xs) const {
+  return far_mode(*quadrature(k), k, xt, xs);
+}
+
+TwoWallSpectral::Mode TwoWallSpectral::far_mode(const Quadrature& nd, double k, double xt, double xs) const {
   const double ht = xt + 0.5 * W_, hs = xs + 0.5 * W_;
   lm::Values v = lm::evaluate(lm::image_modes(k, hs, W_), ht, W_);
   lm::subtract(v, lm::wall_images(k, hs, ht, W_));
   Mode m{v.Wn, -I * v.Wk, I * v.Un, v.Uk, v.Tt};
-  add(m, screened_images(k, xt, xs));
+  add(m, screened_images(nd, k, xt, xs));
   return m;
 }
 

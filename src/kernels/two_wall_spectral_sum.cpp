@@ -74,9 +74,11 @@ TwoWallSpectralSum::TwoWallSpectralSum(const TwoWallSpectral& sp, double tol, in
   // the transform at the node pairs, per distinct |k|, and the k = 0 term (as TwoWallSpectral)
   const int n2 = nx_ * nx_;
   table_.resize(uk.size() * n2);
-  for (std::size_t m = 0; m < uk.size(); ++m)
+  for (std::size_t m = 0; m < uk.size(); ++m) {
+    const auto quad = sp.quadrature(uk[m]);
     for (int a = 0; a < nx_; ++a)
-      for (int b = 0; b < nx_; ++b) table_[m * n2 + a * nx_ + b] = sp.far_mode(uk[m], xa_[a], xa_[b]);
+      for (int b = 0; b < nx_; ++b) table_[m * n2 + a * nx_ + b] = sp.far_mode(*quad, uk[m], xa_[a], xa_[b]);
+  }
   nn0_.resize(n2), tt0_.resize(n2);
   for (int a = 0; a < nx_; ++a)
     for (int b = 0; b < nx_; ++b) {

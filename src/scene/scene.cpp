@@ -373,8 +373,6 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       num.fail("wall_smooth", "the spectral smooth part is for the periodic box between two walls ([domain] walls = \"two\", "
                               "lateral = \"periodic\"); remove the key");
     if (s.numerics.kernel == "exact") num.fail("wall_smooth", "applies to the fast kernel; remove kernel = \"exact\" or this key");
-    if (s.numerics.wall_order != s.numerics.p)
-      num.fail("wall_smooth", "the spectral smooth part is evaluated at the order-p points; remove wall_order or this key");
     if (0.5 * std::min(s.box_y, s.box_z) - 2.6 <= 1.0)
       num.fail("wall_smooth", "needs a box whose shorter side exceeds 7.2 R (cells and their images apart); use \"table\"");
   }

@@ -153,6 +153,19 @@ class WallImages final : public Term {
 // The walls' smooth part, G minus the Stokeslet and both Blake images (with every other periodic
 // image, for periodic kernels): from every cell on its order-p grid, at targets on the order-q_wall
 // grid brought to the order-p grid by its spherical-harmonic expansion (docs/walls.md).
+// The walls' smooth part is summed at the targets of the order-q_wall grid when it is coarser than
+// p (numerics.wall_order): the targets, and the sum brought to the order-p points through its
+// spherical-harmonic expansion.
+bool coarse_wall_targets(const Context& ctx) { return ctx.tw.grid().order() != ctx.d.p; }
+const Points& wall_targets(const Context& ctx, const Cells& cells, std::size_t i) {
+  return coarse_wall_targets(ctx) ? cells.xt_w[i] : cells.xt[i];
+}
+Points to_order_p(const Context& ctx, const Points& acc) {
+  if (!coarse_wall_targets(ctx)) return acc;
+  const sh::ShVector c = ctx.tw.analyze(quadrature::to_grid(acc, ctx.tw.grid().nlat(), ctx.tw.grid().nlon()));
+  return quadrature::to_points(ctx.tp.synthesize(sh::resample(c, ctx.d.p)));
+}
+
 class WallSmooth final : public Term {
  public:
   std::string name() const override { return "walls, smooth part"; }
@@ -161,8 +174,7 @@ class WallSmooth final : public Term {
     log::Scope scope(log::event("FarField"));
     const int gi = cells.first_global + int(i);
     const SourceGrid& g = cells.grid[kOrderP];
-    const bool coarse = ctx.tw.grid().order() != ctx.d.p;
-    const Points& x = coarse ? cells.xt_w[i] : cells.xt[i];
+    const Points& x = wall_targets(ctx, cells, i);
     Points acc = Points::Zero(x.rows(), 3);
     for_each_source_block(g.owner, [&](int gj, auto rows) {
       if (d.skip(cells, gj)) return;
@@ -170,11 +182,7 @@ class WallSmooth final : public Term {
       if (d.layer == Layer::single) ctx.kernel.smooth_stokeslet(x, y, d.q[kOrderP](rows, Eigen::all), acc);
       else ctx.kernel.smooth_stresslet(x, y, g.n(rows, Eigen::all), d.q[kOrderP](rows, Eigen::all), acc);
     });
-    if (coarse) {
-      const sh::ShVector c = ctx.tw.analyze(quadrature::to_grid(acc, ctx.tw.grid().nlat(), ctx.tw.grid().nlon()));
-      acc = quadrature::to_points(ctx.tp.synthesize(sh::resample(c, ctx.d.p)));
-    }
-    u += acc * inv8pi;
+    u += to_order_p(ctx, acc) * inv8pi;
   }
 };
 
@@ -197,7 +205,7 @@ class WallSmoothSpectral final : public Term {
     log::Scope scope(log::event("WallSmoothSpectral"));
     const int gi = cells.first_global + int(i);
     const SourceGrid& g = cells.grid[kOrderP];
-    const Points& x = cells.xt[i];
+    const Points& x = wall_targets(ctx, cells, i);
     Points acc = Points::Zero(x.rows(), 3);
     sum_.interpolate(field_, x, acc);
     for_each_source_block(g.owner, [&](int gj, auto rows) {
@@ -205,7 +213,7 @@ class WallSmoothSpectral final : public Term {
       const Points y = g.y(rows, Eigen::all).rowwise() + ctx.shift(cells, gi, gj);
       sum_.subtract_near(x, y, d.q[kOrderP](rows, Eigen::all), acc);
     });
-    u += acc * inv8pi;
+    u += to_order_p(ctx, acc) * inv8pi;
   }
 
  private:

@@ -161,14 +161,13 @@ TEST_CASE("Scene: resolution and box checks", "[scene]") {
              Contains("smooth wall part on the order-6 grid"));
   CHECK_THROWS_WITH(parse(two + "[numerics]\np = 8\nwall_order = 9\n" + capsule), Contains("use 2 ... 8"));
   CHECK_THROWS_WITH(parse("[numerics]\nwall_order = 6\n" + capsule), Contains("two-wall kernel only"));
-  // the smooth wall part by its Ewald-type split: the periodic box between two walls, at order p,
-  // the fast kernel, a box that keeps the cells' images apart
+  // the smooth wall part by its Ewald-type split: the periodic box between two walls (any
+  // wall_order), the fast kernel, a box that keeps the cells' images apart
   CHECK(parse(pbox + capsule).numerics.wall_smooth == "table");
   CHECK(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule).numerics.wall_smooth == "spectral");
   CHECK_THAT(scene::describe(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule)), Contains("Ewald-type split"));
   CHECK_THROWS_WITH(parse(two + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule), Contains("periodic box between two walls"));
-  CHECK_THROWS_WITH(parse(pbox + "[numerics]\np = 8\nwall_order = 6\nwall_smooth = \"spectral\"\n" + capsule),
-                    Contains("order-p points"));
+  CHECK_NOTHROW(parse(pbox + "[numerics]\np = 8\nwall_order = 6\nwall_smooth = \"spectral\"\n" + capsule));
   CHECK_THROWS_WITH(parse(pbox + "[numerics]\nkernel = \"exact\"\nwall_smooth = \"spectral\"\n" + capsule), Contains("fast kernel"));
   CHECK_THROWS_WITH(parse("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [7, 36]\n[numerics]\n"
                           "wall_smooth = \"spectral\"\n" + capsule), Contains("shorter side exceeds 7.2 R"));

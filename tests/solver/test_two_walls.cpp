@@ -222,7 +222,8 @@ double spectral_against_table(const std::string& text, bool deform_all) {
 TEST_CASE("A periodic box between two walls: the spectral smooth part gives the table's velocities",
           "[solver][walls][slow]") {
   // W = 3, box 18 x 36, kernel tolerance 1e-6 for both evaluators: two loaded capsules 2.6 R apart
-  // across the box's boundary, one 0.1 R from a wall (p = 6); a rigid sphere and a loaded drop with
+  // across the box's boundary, one 0.1 R from a wall (p = 6); two on the mid-plane with the smooth
+  // part at the targets of the order-5 grid (wall_order); a rigid sphere and a loaded drop with
   // viscosity ratio 5 (p = 4; GMRES with the single layer's smooth part spectral and the double
   // layer's from the table)
   const std::string box = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [18.0, 36.0]\n";
@@ -235,6 +236,11 @@ TEST_CASE("A periodic box between two walls: the spectral smooth part gives the 
        "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.4, 0.0, 16.7]\n"
        "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.4, 0.5, -16.7]\n"
        "[numerics]\np = 6\nkernel_tol = 1e-6\n",
+       true},
+      {"capsules, smooth part at order-5 targets",
+       "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.05, 0.0, -2.8]\n"
+       "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.05, 0.0, 2.8]\n"
+       "[numerics]\np = 6\nwall_order = 5\nkernel_tol = 1e-6\n",
        true},
       {"rigid sphere and drop",
        "[[cell]]\nmodel = \"rigid\"\ncenter = [-0.05, 0.0, -1.4]\n"

@@ -14,6 +14,7 @@
 // many points, which is still to come); H^(0) follows the periodic-pressure convention.
 #include <Eigen/Core>
 #include <complex>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -36,6 +37,11 @@ class TwoWallSpectral {
   Mode screened_images(double k, double xt, double xs) const;
   /// H^(k) = R^(k) + D^F^(k), k > 0
   Mode far_mode(double k, double xt, double xs) const;
+  /// The quadrature across the gap of a wavenumber k, for many pairs of heights at that k.
+  struct Quadrature;
+  std::shared_ptr<const Quadrature> quadrature(double k) const;
+  Mode screened_images(const Quadrature& q, double k, double xt, double xs) const;
+  Mode far_mode(const Quadrature& q, double k, double xt, double xs) const;
   /// H(x, y) summed over the modes |k| <= k_max
   Eigen::Matrix3d far_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y) const;
   /// G_per(x, y) - D(x - y): the periodic smooth part for a source y at its image nearest x
