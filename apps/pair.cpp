@@ -229,7 +229,7 @@ int pair(const Args& args) {
     // GMRES: rigid spheres' velocity solve (1e-10 unless given), the semi-implicit stages (the scene's 1e-8)
     if (model == "rigid" || rtol_given) sc << "gmres_rtol = " << gmres_rtol << "\n";
     if (wall_order > 0) sc << "wall_order = " << wall_order << "\n";
-    if (wall_smooth == "spectral") sc << "wall_smooth = \"spectral\"\n";
+    if (!box.empty()) sc << "wall_smooth = \"" << wall_smooth << "\"\n";
     if (precondition_every > 0) sc << "precondition_every = " << precondition_every << "\n";
     if (volume_correction > 0) sc << "volume_correction = " << volume_correction << "\n";
     return sc.str();

@@ -35,7 +35,9 @@ std::string scene_text(int p, bool walls, bool spectral = false) {
     t.erase(a, b - a);
     t = std::regex_replace(t, std::regex("\nkernel_tol = [^\n]*"), "");  // a key of the wall kernel
   }
-  if (spectral) t = std::regex_replace(t, std::regex("\nkernel_tol = "), "\nwall_smooth = \"spectral\"\nkernel_tol = ");
+  if (walls)
+    t = std::regex_replace(t, std::regex("\nkernel_tol = "),
+                           std::string("\nwall_smooth = \"") + (spectral ? "spectral" : "table") + "\"\nkernel_tol = ");
   return t;
 }
 

@@ -367,8 +367,15 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.numerics.kernel_tol = num.number("kernel_tol", 1e-6, 1e-11, 1e-3, false);
   s.numerics.kernel_cache = num.text("kernel_cache", "");
   s.numerics.wall_order = num.integer("wall_order", s.numerics.p, 2, s.numerics.p);
-  s.numerics.wall_smooth = num.choice("wall_smooth", "table", {"table", "spectral"});
-  if (s.numerics.wall_smooth == "spectral") {
+  // "auto": the spectral smooth part where it pays, in the periodic box between two walls whose
+  // shorter side is 12 R or more (its setup grows as the box shrinks), the table otherwise
+  s.numerics.wall_smooth = num.choice("wall_smooth", "auto", {"auto", "table", "spectral"});
+  if (s.numerics.wall_smooth == "auto")
+    s.numerics.wall_smooth = s.walls == "two" && s.lateral == "periodic" && s.numerics.kernel == "fast" &&
+                                     std::min(s.box_y, s.box_z) >= 12.0
+                                 ? "spectral"
+                                 : "table";
+  else if (s.numerics.wall_smooth == "spectral") {
     if (s.walls != "two" || s.lateral != "periodic")
       num.fail("wall_smooth", "the spectral smooth part is for the periodic box between two walls ([domain] walls = \"two\", "
                               "lateral = \"periodic\"); remove the key");
@@ -604,7 +611,6 @@ std::vector<std::pair<std::string, std::string>> definition(const Scene& s) {
     d.emplace_back("numerics.kernel", n.kernel);
     d.emplace_back("numerics.kernel_tol", num(n.kernel_tol));
     d.emplace_back("numerics.wall_order", std::to_string(n.wall_order));
-    if (n.wall_smooth != "table") d.emplace_back("numerics.wall_smooth", n.wall_smooth);
   }
   if (n.semi_implicit()) d.emplace_back("numerics.precondition_every", std::to_string(n.precondition_every));
   for (std::size_t i = 0; i < s.cells.size(); ++i) {

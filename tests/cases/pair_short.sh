@@ -25,7 +25,7 @@ case "$case" in
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   periodic)
     run --gaps 3 --box 9,16 --t-max 0.3 --rule range --window 0.1
-    grep -q 'wall_smooth' out/scene-W3.00.toml && fail "a box 9 x 16 keeps the table"
+    grep -q 'wall_smooth = "table"' out/scene-W3.00.toml || fail "a box 9 x 16 keeps the table"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   default-box)
     # the paper's box by default, and in it the smooth wall part by its Ewald-type split

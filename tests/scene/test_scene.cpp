@@ -163,7 +163,11 @@ TEST_CASE("Scene: resolution and box checks", "[scene]") {
   CHECK_THROWS_WITH(parse("[numerics]\nwall_order = 6\n" + capsule), Contains("two-wall kernel only"));
   // the smooth wall part by its Ewald-type split: the periodic box between two walls (any
   // wall_order), the fast kernel, a box that keeps the cells' images apart
-  CHECK(parse(pbox + capsule).numerics.wall_smooth == "table");
+  CHECK(parse(pbox + capsule).numerics.wall_smooth == "spectral");  // auto: the box 18 x 36
+  CHECK(parse(pbox + "[numerics]\nwall_smooth = \"table\"\n" + capsule).numerics.wall_smooth == "table");
+  CHECK(parse("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [9, 16]\n" + capsule).numerics.wall_smooth ==
+        "table");  // auto: a box below 12 R
+  CHECK(parse(two + capsule).numerics.wall_smooth == "table");
   CHECK(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule).numerics.wall_smooth == "spectral");
   CHECK_THAT(scene::describe(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule)), Contains("Ewald-type split"));
   CHECK_THROWS_WITH(parse(two + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule), Contains("periodic box between two walls"));
