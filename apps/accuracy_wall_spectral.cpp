@@ -7,7 +7,11 @@
 // parameter xi, the largest wavenumber and the number of modes, the largest error relative to the
 // pair's largest component over N pairs (a quarter with a point within 0.01 W of a wall, a quarter
 // with both, a quarter across the box's boundary), and the seconds per pair of this direct sum,
-// which is the reference for a fast sum over many points, not a fast evaluator itself.
+// which is the reference for a fast sum over many points, not a fast evaluator itself. Then the
+// fast sum (TwoWallSpectralSum) over two cells' worth of points (2 x 162, the order-8 grid; two
+// clusters 5.6 apart, one within 0.05 R of a wall): its error against the table's pair-by-pair sum,
+// its seconds per sum and setup, the table's seconds for the same sum, and the free-space
+// Stokeslet's over the same points (the no-walls row).
 #include <chrono>
 #include <random>
 
@@ -76,6 +80,46 @@ int accuracy_wall_spectral(const Args& args) {
     table.add({"two-wall-spectral", "k-max", tol, sp.k_max(), err, s});
     table.add({"two-wall-spectral", "modes", tol, double(sp.modes()), err, s});
   }
+  // the fast sum over many points against the table's sum
+  const int n = 162;
+  kernels::Points pts(2 * n, 3), q(2 * n, 3);
+  std::normal_distribution<double> g;
+  for (int i = 0; i < 2 * n; ++i) {
+    Eigen::Vector3d d(g(gen), g(gen), g(gen));
+    d.normalize();
+    const double cx = i < n ? 0.5 * W - 1.05 : -0.3;
+    pts.row(i) = Eigen::Vector3d(cx + d[0], d[1], (i < n ? -2.8 : 2.8) + d[2]).transpose();
+    q.row(i) = Eigen::Vector3d(g(gen), g(gen), g(gen)).transpose();
+  }
+  auto seconds = [](auto&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  kernels::Points usum = kernels::Points::Zero(2 * n, 3);
+  const kernels::PeriodicTwoWallKernel tabulated(W, to, Ly, Lz);
+  const double t_table = seconds([&] { tabulated.smooth_stokeslet(pts, pts, q, usum); });
+  table.add({"two-wall-table", "seconds-per-sum", 1e-10, t_table, 0.0, t_table});
+  for (double tol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+    kernels::TwoWallSpectral::Options o;
+    o.tol = tol;
+    const kernels::TwoWallSpectral sp(W, Ly, Lz, o);
+    const kernels::TwoWallSpectralSum sum(sp, tol);
+    kernels::Points u = kernels::Points::Zero(2 * n, 3);
+    const double t = seconds([&] {
+      sum.add_periodic(pts, pts, q, u);
+      sum.subtract_near(pts, pts, q, u);
+    });
+    const double err = (u - usum).cwiseAbs().maxCoeff() / usum.cwiseAbs().maxCoeff();
+    table.add({"two-wall-spectral-sum", "seconds-per-sum", tol, t, err, t});
+    table.add({"two-wall-spectral-sum", "setup-seconds", tol, sum.setup_seconds(), err, sum.setup_seconds()});
+    table.add({"two-wall-spectral-sum", "nodes", tol, double(sum.nodes()), err, t});
+  }
+  kernels::Points uf = kernels::Points::Zero(2 * n, 3), shifted = pts;
+  shifted.col(1).array() += 0.01;  // no coincident points for the singular Stokeslet
+  const kernels::FreeSpaceKernel free;
+  const double t_free = seconds([&] { free.stokeslet(pts, shifted, q, uf); });
+  table.add({"free-space", "seconds-per-sum", 0, t_free, 0.0, t_free});
   return 0;
 }
 
