@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "bics/kernels/two_wall.hpp"
 #include "bics/membrane/membrane.hpp"
 #include "bics/solver/velocity.hpp"
 #include "bics/surface/shapes.hpp"
@@ -18,6 +19,27 @@ sh::ShVector tension_load(const sh::ShVector& x, double sigma) {
   membrane::Membrane m(x, 2 * x[0].p);
   m.add(std::make_unique<membrane::SurfaceTensionLaw>(sigma));
   return m.load(x);
+}
+// The cells distributed (cell c on rank c % size) and solved on PETSC_COMM_WORLD: this rank's
+// velocities and the global indices of its cells.
+struct Distributed {
+  std::vector<kernels::Points> u;
+  std::vector<int> mine;
+};
+Distributed distributed_solve(const kernels::Kernel& kernel, const solver::Discretization& d,
+                              const std::vector<sh::ShVector>& x, const std::vector<sh::ShVector>& f,
+                              const std::vector<solver::Body>& bodies) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  std::vector<sh::ShVector> xl, fl;
+  std::vector<solver::Body> ll;
+  Distributed r;
+  for (int c = 0; c < int(x.size()); ++c)
+    if (c % size == rank) xl.push_back(x[c]), fl.push_back(f[c]), ll.push_back(bodies[c]), r.mine.push_back(c);
+  solver::VelocitySolver par(kernel, {1.0}, d, PETSC_COMM_WORLD);
+  r.u = par.solve(xl, fl, ll);
+  return r;
 }
 }  // namespace
 
@@ -62,19 +84,7 @@ TEST_CASE("Velocities do not depend on the number of ranks", "[solver][parallel]
     const bool explicit_case = !bodies[0].rigid && bodies[0].lambda == 1.0 && bodies[1].lambda == 1.0;
     solver::VelocitySolver serial(kernel, {1.0}, d, PETSC_COMM_SELF);
     const std::vector<kernels::Points> ref = serial.solve(x, f, bodies);
-    // distributed: cell c on rank c % size
-    std::vector<sh::ShVector> xl, fl;
-    std::vector<Body> ll;
-    std::vector<int> mine;
-    for (int c = 0; c < 2; ++c)
-      if (c % size == rank) {
-        xl.push_back(x[c]);
-        fl.push_back(f[c]);
-        ll.push_back(bodies[c]);
-        mine.push_back(c);
-      }
-    solver::VelocitySolver par(kernel, {1.0}, d, PETSC_COMM_WORLD);
-    const std::vector<kernels::Points> u = par.solve(xl, fl, ll);
+    const auto [u, mine] = distributed_solve(kernel, d, x, f, bodies);
     for (std::size_t k = 0; k < mine.size(); ++k) {
       const double err = (u[k] - ref[mine[k]]).cwiseAbs().maxCoeff();
       INFO("body 0 " << (bodies[0].rigid ? "rigid" : "fluid") << ", lambda = (" << bodies[0].lambda << ", "
@@ -127,4 +137,32 @@ TEST_CASE("Near-singular interactions: two spheres 0.05 apart, exact single-laye
   CHECK(near_targets > 0);
   CHECK(err[1] < 1e-4);
   CHECK(err[1] < 0.05 * err[0]);
+}
+
+TEST_CASE("Velocities with the spectral smooth wall part do not depend on the number of ranks", "[solver][parallel]") {
+  // two loaded capsules between walls W = 3 in the box 18 x 36 (the default scene's kind), the
+  // single layer's smooth part by its Ewald-type split: every rank spreads every source, so the
+  // numbers are the serial ones exactly
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  const int p = 6;
+  solver::Discretization d;
+  d.p = p;
+  d.q_smooth = d.q_singular = 2 * p;
+  kernels::PeriodicTwoWallKernel kernel(3.0, kernels::TwoWallTable::Options{1e-6, "", PETSC_COMM_SELF}, 18.0, 36.0);
+  kernel.enable_spectral_smooth(1e-6);
+  const std::vector<sh::ShVector> x = {
+      shapes::transformed(shapes::smoothly_deformed(shapes::capsule_reference(p, 0.98), 0.05), Eigen::Matrix3d::Identity(),
+                          Eigen::Vector3d(-0.3, 0, -2.8)),
+      shapes::transformed(shapes::smoothly_deformed(shapes::capsule_reference(p, 0.98), 0.08), Eigen::Matrix3d::Identity(),
+                          Eigen::Vector3d(0.3, 0.1, 2.8))};
+  const std::vector<sh::ShVector> f = {tension_load(x[0], 3.0), tension_load(x[1], 2.0)};
+  const std::vector<solver::Body> bodies = {solver::Body::fluid(), solver::Body::fluid()};
+  solver::VelocitySolver serial(kernel, {1.0}, d, PETSC_COMM_SELF);
+  const std::vector<kernels::Points> ref = serial.solve(x, f, bodies);
+  const auto [u, mine] = distributed_solve(kernel, d, x, f, bodies);
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    INFO("cell " << mine[k] << ", rank " << rank);
+    CHECK((u[k] - ref[mine[k]]).cwiseAbs().maxCoeff() == 0.0);
+  }
 }
