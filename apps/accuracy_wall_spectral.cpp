@@ -84,12 +84,13 @@ int accuracy_wall_spectral(const Args& args) {
   const int n = 162;
   kernels::Points pts(2 * n, 3), q(2 * n, 3);
   std::normal_distribution<double> g;
+  std::mt19937 cloud(7);  // the same points whatever --pairs
   for (int i = 0; i < 2 * n; ++i) {
-    Eigen::Vector3d d(g(gen), g(gen), g(gen));
+    Eigen::Vector3d d(g(cloud), g(cloud), g(cloud));
     d.normalize();
     const double cx = i < n ? 0.5 * W - 1.05 : -0.3;
     pts.row(i) = Eigen::Vector3d(cx + d[0], d[1], (i < n ? -2.8 : 2.8) + d[2]).transpose();
-    q.row(i) = Eigen::Vector3d(g(gen), g(gen), g(gen)).transpose();
+    q.row(i) = Eigen::Vector3d(g(cloud), g(cloud), g(cloud)).transpose();
   }
   auto seconds = [](auto&& f) {
     const auto t0 = std::chrono::steady_clock::now();
