@@ -2,16 +2,19 @@
 
     bics compare --run DIR (--hemocell OUTPUTDIR --walls Z0,Z1 --R R --shear-rate G
                             [--upper-wall +x|-x] [--box LX,LY] | --csv FILE [--length-unit L] [--time-unit T])
-                            [--label NAME] [-o DIR]
+                            [--study DIR] [--label NAME] [-o DIR]
 
 Reads the LBM cells (python/bics/lbm.py) in bics's units and axes, pairs each with the bics cell
 nearest it at the start, and compares at the LBM's output times (bics's diagnostics interpolated
 in time, within the bics run's span): the position across the gap x, the displacements along the
 vorticity y - y(0) and along the flow z - z(0) (the origins of the two codes' boxes differ), and D
-and the inclination where the LBM surfaces were written. Writes DIR/compare.csv (t, cell,
-quantity, lbm, bics, difference), DIR/compare.md (per quantity the largest and the last
-difference) and DIR/compare.png.
+and the inclination where the LBM surfaces were written. With --study, the runs of a `bics study`
+output directory (each DIR/CASE/run) give the band of bics's values over its ladder at each
+time. Writes DIR/compare.csv (t, cell, quantity, lbm, bics, difference, and the study's lowest and
+highest value), DIR/compare.md (per quantity the largest and the last difference, and the
+study's band at the last time) and DIR/compare.png (the band shaded).
 """
+import glob
 import argparse
 import math
 import os
@@ -74,6 +77,31 @@ def compare(traj, run):
     return rows
 
 
+def study_runs(path):
+    """The runs of a bics study directory (DIR/CASE/run with a diagnostics.csv), in name order."""
+    if not os.path.isdir(path):
+        raise FormatError(f"{path}: no such study directory")
+    runs = [read_run(os.path.dirname(d)) for d in sorted(glob.glob(os.path.join(path, "*", "run", "diagnostics.csv")))]
+    if not runs:
+        raise FormatError(f"{path}: no run in it (CASE/run/diagnostics.csv): not a bics study output directory")
+    return runs
+
+
+def study_band(traj, runs):
+    """{(t, lbm cell, quantity): (lowest, highest)} of the study runs' values at the LBM times
+    (each run paired with the LBM cells as the main run is, and counted where it reaches t)."""
+    band = {}
+    for r in runs:
+        try:
+            rows = compare(traj, r)
+        except FormatError as e:
+            raise FormatError(f"study run {r.path}: {e}") from None
+        for t, cid, _, q, _, bv in rows:
+            lo, hi = band.get((t, cid, q), (bv, bv))
+            band[(t, cid, q)] = (min(lo, bv), max(hi, bv))
+    return band
+
+
 def _bics_series(run, j, q):
     c = run.cell(j)
     if q == "x":
@@ -84,13 +112,16 @@ def _bics_series(run, j, q):
     return c["t"], c[q]
 
 
-def write(rows, out, label, run=None):
+def write(rows, out, label, run=None, band=None):
     os.makedirs(out, exist_ok=True)
+    band = band or {}
     with open(os.path.join(out, "compare.csv"), "w") as f:
-        f.write("t,lbm_cell,bics_cell,quantity,lbm,bics,difference\n")
+        f.write("t,lbm_cell,bics_cell,quantity,lbm,bics,difference,study_lo,study_hi\n")
         for t, cid, j, q, lv, bv in rows:
-            f.write(f"{t:.6g},{cid},{j},{q},{lv:.8g},{bv:.8g},{bv - lv:.3e}\n")
-    lines = [f"| quantity | cell ({label}, bics) | largest difference | at t | last difference | at t |", "|---|---|---|---|---|---|"]
+            lo, hi = (f"{v:.8g}" for v in band[(t, cid, q)]) if (t, cid, q) in band else ("", "")
+            f.write(f"{t:.6g},{cid},{j},{q},{lv:.8g},{bv:.8g},{bv - lv:.3e},{lo},{hi}\n")
+    lines = [f"| quantity | cell ({label}, bics) | largest difference | at t | last difference | at t | study band at that t |",
+             "|---|---|---|---|---|---|---|"]
     for q in QUANTITIES:
         for cid in sorted({r[1] for r in rows}):
             sel = [r for r in rows if r[3] == q and r[1] == cid]
@@ -98,7 +129,9 @@ def write(rows, out, label, run=None):
                 continue
             big = max(sel, key=lambda r: abs(r[5] - r[4]))
             last = max(sel, key=lambda r: r[0])
-            lines.append(f"| {q} | {cid}, {sel[0][2]} | {big[5] - big[4]:+.4g} | {big[0]:.3g} | {last[5] - last[4]:+.4g} | {last[0]:.3g} |")
+            b = band.get((last[0], cid, q))
+            width = f"{b[1] - b[0]:.3g}" if b else ""
+            lines.append(f"| {q} | {cid}, {sel[0][2]} | {big[5] - big[4]:+.4g} | {big[0]:.3g} | {last[5] - last[4]:+.4g} | {last[0]:.3g} | {width} |")
     with open(os.path.join(out, "compare.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     import matplotlib
@@ -110,6 +143,10 @@ def write(rows, out, label, run=None):
         for cid in sorted({r[1] for r in rows}):
             sel = sorted((r for r in rows if r[3] == q and r[1] == cid), key=lambda r: r[0])
             ax.plot([r[0] for r in sel], [r[4] for r in sel], "o", ms=3, label=f"{label} cell {cid}")
+            inb = [r for r in sel if (r[0], cid, q) in band]
+            if inb:
+                ax.fill_between([r[0] for r in inb], [band[(r[0], cid, q)][0] for r in inb],
+                                [band[(r[0], cid, q)][1] for r in inb], alpha=0.3, label=f"bics study, cell {sel[0][2]}")
             if run is not None:  # bics at every output time of its run
                 ax.plot(*_bics_series(run, sel[0][2], q), "-", label=f"bics cell {sel[0][2]}")
             else:
@@ -152,6 +189,7 @@ def main(argv=None):
     ap.add_argument("--dt", type=float, default=None)
     ap.add_argument("--length-unit", type=float, default=1.0, help="CSV: R in its length unit")
     ap.add_argument("--time-unit", type=float, default=1.0, help="CSV: 1/shear_rate in its time unit")
+    ap.add_argument("--study", default=None, help="a bics study output directory: the band of its runs")
     ap.add_argument("--label", default="LBM")
     ap.add_argument("-o", "--out", default="out/compare")
     a = ap.parse_args(_join_signed(sys.argv[1:] if argv is None else argv))
@@ -159,8 +197,10 @@ def main(argv=None):
         ap.error("--hemocell needs --walls, --R and --shear-rate")
     try:
         run = read_run(a.run)
-        rows = compare(lbm_cells(a), run)
-        print(write(rows, a.out, a.label, run))
+        traj = lbm_cells(a)
+        rows = compare(traj, run)
+        band = study_band(traj, study_runs(a.study)) if a.study else None
+        print(write(rows, a.out, a.label, run, band))
     except FormatError as e:
         print(f"bics compare: error: {e}", file=sys.stderr)
         return 1

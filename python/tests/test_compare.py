@@ -113,3 +113,40 @@ def test_non_increasing_times_are_refused(tmp_path):
     p.write_text("t,cell,x,y,z\n0,1,0,0,0\n0.2,1,0,0,0\n0.1,1,0,0,0\n")
     with pytest.raises(bics.FormatError, match="do not increase"):
         bics.lbm.read_trajectories(str(p))
+
+
+def test_the_band_of_a_study(run_dir, tmp_path):
+    """--study: the lowest and highest value over a study's runs at each LBM time; here the run
+    itself and a copy of it with cell 2 moved by 0.02 across the gap."""
+    import shutil
+    run = bics.read_run(str(run_dir))
+    write_csv(tmp_path / "t.csv", run)
+    study = tmp_path / "study"
+    shutil.copytree(run_dir, study / "a" / "run")
+    shutil.copytree(run_dir, study / "b" / "run")
+    diag = study / "b" / "run" / "diagnostics.csv"
+    lines = diag.read_text().splitlines()
+    head = lines[0].split(",")
+    k = head.index("cell2_x")
+    rows = [lines[0]]
+    for line in lines[1:]:
+        f = line.split(",")
+        f[k] = repr(float(f[k]) + 0.02)
+        rows.append(",".join(f))
+    diag.write_text("\n".join(rows) + "\n")
+    out = tmp_path / "out"
+    assert compare.main(["--run", str(run_dir), "--csv", str(tmp_path / "t.csv"), "--length-unit", "2", "--time-unit", "0.5",
+                         "--study", str(study), "-o", str(out)]) == 0
+    import csv
+    with open(out / "compare.csv") as f:
+        got = list(csv.DictReader(f))
+    for r in got:
+        lo, hi, b = float(r["study_lo"]), float(r["study_hi"]), float(r["bics"])
+        if r["quantity"] == "x" and r["lbm_cell"] == "2":
+            assert lo == pytest.approx(b, abs=1e-12) and hi == pytest.approx(b + 0.02, abs=1e-9)
+        else:
+            assert lo == pytest.approx(b, abs=1e-12) and hi == pytest.approx(b, abs=1e-12)
+    assert "study band at that t" in (out / "compare.md").read_text()
+    # not a study directory
+    assert compare.main(["--run", str(run_dir), "--csv", str(tmp_path / "t.csv"), "--study", str(tmp_path / "t.csv"),
+                         "-o", str(tmp_path / "o2")]) == 1
