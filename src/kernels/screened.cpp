@@ -1,5 +1,6 @@
 #include "bics/kernels/screened.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 
 namespace bics::kernels {
@@ -71,6 +72,57 @@ ScreenedRadial hasimoto_radial(double r, double xi) {
   c.psi = xi * (2.0 * E + 2.0 * F * iu);
   c.c1psi = x3 * (-4.0 * E + 4.0 * E * iu2 - 2.0 * F * iu3);
   c.c2psi = x5 * (8.0 * E - 8.0 * E * iu2 - 12.0 * E * iu4 + 6.0 * F * iu5);
+  return c;
+}
+
+namespace {
+// the six coefficients at xi = 1 as functions of u on [0, 6]: per interval of width 1/8 the
+// polynomial of degree 10 in t = 16 (u - centre) in [-1, 1] through the Chebyshev points
+constexpr int kDeg = 10, kIntervals = 48;
+constexpr double kWidth = 0.125, kUmax = kIntervals * kWidth;
+struct RadialTable {
+  double c[kIntervals][6][kDeg + 1];
+  RadialTable() {
+    Eigen::Matrix<double, kDeg + 1, kDeg + 1> V;
+    double t[kDeg + 1];
+    for (int a = 0; a <= kDeg; ++a) {
+      t[a] = std::cos(M_PI * (2 * a + 1) / (2.0 * (kDeg + 1)));
+      for (int b = 0; b <= kDeg; ++b) V(a, b) = std::pow(t[a], b);
+    }
+    const auto lu = V.fullPivLu();
+    for (int i = 0; i < kIntervals; ++i) {
+      Eigen::Matrix<double, kDeg + 1, 6> f;
+      for (int a = 0; a <= kDeg; ++a) {
+        const ScreenedRadial v = hasimoto_radial((i + 0.5 + 0.5 * t[a]) * kWidth, 1.0);
+        f.row(a) << v.c1chi, v.c2chi, v.c3chi, v.psi, v.c1psi, v.c2psi;
+      }
+      const Eigen::Matrix<double, kDeg + 1, 6> co = lu.solve(f);
+      for (int k = 0; k < 6; ++k)
+        for (int b = 0; b <= kDeg; ++b) c[i][k][b] = co(b, k);
+    }
+  }
+};
+}  // namespace
+
+ScreenedRadial hasimoto_radial_tabulated(double r, double xi) {
+  static const RadialTable table;
+  const double u = xi * r, x3 = xi * xi * xi, x5 = x3 * xi * xi;
+  ScreenedRadial c;
+  if (u >= kUmax) {  // the unscreened coefficients of |r|: 1/r, -1/r^3, 3/r^5, 2/r, -2/r^3, 6/r^5
+    const double ir = 1.0 / r, ir3 = ir * ir * ir, ir5 = ir3 * ir * ir;
+    c.c1chi = ir, c.c2chi = -ir3, c.c3chi = 3.0 * ir5, c.psi = 2.0 * ir, c.c1psi = -2.0 * ir3, c.c2psi = 6.0 * ir5;
+    return c;
+  }
+  const int i = int(u / kWidth);
+  const double t = 2.0 * (u / kWidth - i) - 1.0;
+  double v[6];
+  for (int k = 0; k < 6; ++k) {
+    const double* a = table.c[i][k];
+    double s = a[kDeg];
+    for (int b = kDeg - 1; b >= 0; --b) s = s * t + a[b];
+    v[k] = s;
+  }
+  c.c1chi = xi * v[0], c.c2chi = x3 * v[1], c.c3chi = x5 * v[2], c.psi = xi * v[3], c.c1psi = x3 * v[4], c.c2psi = x5 * v[5];
   return c;
 }
 

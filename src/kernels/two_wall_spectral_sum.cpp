@@ -254,13 +254,13 @@ void TwoWallSpectralSum::add_screened(const Eigen::Vector3d& x, const Eigen::Vec
                                       double sign, Eigen::Vector3d& u) const {
   const double xi = sp_.xi();
   const Eigen::Vector3d r = x - y;
-  const ScreenedRadial c = hasimoto_radial(r.norm(), xi);
+  const ScreenedRadial c = hasimoto_radial_tabulated(r.norm(), xi);
   Eigen::Vector3d v = (c.psi - c.c1chi) * q - c.c2chi * r.dot(q) * r;
   for (int side : {1, -1}) {
     const double wall = -0.5 * side * W_, h = side * (y[0] - wall);
     Eigen::Vector3d R = x - y;
     R[0] = x[0] - (2 * wall - y[0]);
-    const ScreenedRadial b = hasimoto_radial(R.norm(), xi);
+    const ScreenedRadial b = hasimoto_radial_tabulated(R.norm(), xi);
     Eigen::Vector3d qm = q;
     qm[0] = -q[0];
     const double Rq = R.dot(qm), Rq_all = R.dot(q), Rn = side * R[0], qmn = side * qm[0];

@@ -98,3 +98,28 @@ TEST_CASE("Hasimoto split: the far Stokeslet is divergence-free, the far image h
     }
   }
 }
+
+TEST_CASE("Hasimoto split: the tabulated radial coefficients match the closed forms", "[kernels][screened]") {
+  // relative to each coefficient's own size at that distance (they fall like powers of r), from
+  // coincident points to beyond the table's end at xi r = 6
+  const double xi = 0.7;
+  double worst = 0.0;
+  for (int i = 0; i <= 8000; ++i) {
+    const double r = 1e-3 * i * (i % 7 + 1) / 7.0 / xi;
+    const ScreenedRadial a = hasimoto_radial(r, xi), b = hasimoto_radial_tabulated(r, xi);
+    const double e[6] = {a.c1chi - b.c1chi, a.c2chi - b.c2chi, a.c3chi - b.c3chi, a.psi - b.psi, a.c1psi - b.c1psi, a.c2psi - b.c2psi};
+    const double s[6] = {a.c1chi, a.c2chi, a.c3chi, a.psi, a.c1psi, a.c2psi};
+    for (int k = 0; k < 6; ++k) worst = std::max(worst, std::abs(e[k]) / std::abs(s[k]));
+  }
+  // the closed forms cancel from terms 50 times larger just above xi r = 0.5 (where the series
+  // stops), so there they hold some 1e-13 ... 1e-12 themselves
+  INFO("worst relative difference " << worst);
+  CHECK(worst < 1e-11);
+  // and the table against the 40-digit values (in units of xi, xi^3, xi^5)
+  const double u = 0.51, ref[6] = {1.0377325879238636, -0.64506359573906674, 0.75081773884250501,
+                                   2.9454167225198595, -3.0300302848223981, 4.9814416643735393};
+  const ScreenedRadial t = hasimoto_radial_tabulated(u / xi, xi);
+  const double got[6] = {t.c1chi / xi, t.c2chi / std::pow(xi, 3), t.c3chi / std::pow(xi, 5),
+                         t.psi / xi,   t.c1psi / std::pow(xi, 3), t.c2psi / std::pow(xi, 5)};
+  for (int k = 0; k < 6; ++k) CHECK(std::abs(got[k] - ref[k]) < 2e-13 * std::abs(ref[k]));
+}

@@ -19,6 +19,10 @@ struct ScreenedRadial {
   double c1chi, c2chi, c3chi, psi, c1psi, c2psi;
 };
 ScreenedRadial hasimoto_radial(double r, double xi);
+/// The same from a table: piecewise polynomials of degree 10 in xi r on intervals of 1/8 up to
+/// xi r = 6, beyond it the unscreened values (the screening's share there is below 1e-15). For
+/// sums over many pairs (about 3 times cheaper than the error function and exponential).
+ScreenedRadial hasimoto_radial_tabulated(double r, double xi);
 
 /// The far part S^F of the free-space Stokeslet (u = S F/(8 pi mu)) at separation r = x - y:
 /// delta_ij (psi - c1chi) - c2chi r_i r_j; at r = 0 it is 4 xi/sqrt(pi) I.
