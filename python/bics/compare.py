@@ -8,7 +8,9 @@ Reads the LBM cells (python/bics/lbm.py) in bics's units and axes, pairs each wi
 nearest it at the start, and compares at the LBM's output times (bics's diagnostics interpolated
 in time, within the bics run's span): the position across the gap x, the displacements along the
 vorticity y - y(0) and along the flow z - z(0) (the origins of the two codes' boxes differ), and D
-and the inclination where the LBM surfaces were written. With --study, the runs of a `bics study`
+and the inclination where the LBM surfaces were written; with two cells also the pair's dZ (cell 2's
+z minus cell 1's, the minimum image in a periodic box) and dX (half cell 2's x minus cell 1's), as
+bics's diagnostics give them (cells numbered as their bics partners). With --study, the runs of a `bics study`
 output directory (each DIR/CASE/run) give the band of bics's values over its ladder at each
 time. Writes DIR/compare.csv (t, cell, quantity, lbm, bics, difference, and the study's lowest and
 highest value), DIR/compare.md (per quantity the largest and the last difference, and the
@@ -26,7 +28,8 @@ from . import lbm
 from .errors import FormatError
 from .run import read_run
 
-QUANTITIES = ("x", "y - y0", "z - z0", "D", "angle")
+QUANTITIES = ("x", "y - y0", "z - z0", "D", "angle", "dZ", "dX")
+PAIR = ("dZ", "dX")  # two cells: the pair as bics's diagnostics give it, row cell 0
 
 
 def lbm_cells(a):
@@ -72,8 +75,31 @@ def compare(traj, run):
             for k, tk in enumerate(t[keep]):
                 if math.isfinite(l_[q][k]):
                     rows.append((tk, cid, pairs[cid], q, float(l_[q][k]), float(b[q][k])))
+    if n == 2 and "dZ" in diag:
+        rows += _pair_rows(traj, pairs, run)
     if not rows:
         raise FormatError(f"{run.path}: no LBM time lies within the bics run (it ends at t = {t_end:g})")
+    return rows
+
+
+def _pair_rows(traj, pairs, run):
+    """dZ and dX of the LBM pair (cells numbered as their bics partners) against bics's, at the
+    LBM times both cells share within the run."""
+    by_bics = {j: traj[cid] for cid, j in pairs.items()}
+    a, b = by_bics[1], by_bics[2]
+    t = np.intersect1d(a["t"], b["t"])
+    t = t[t <= run.diagnostics["t"][-1] + 1e-9]
+    za, zb = np.interp(t, a["t"], a["z"]), np.interp(t, b["t"], b["z"])
+    xa, xb = np.interp(t, a["t"], a["x"]), np.interp(t, b["t"], b["x"])
+    dz = zb - za
+    box = (run.summary or {}).get("resolved", {}).get("domain", {}).get("box")
+    if box:  # the minimum image along the flow, as bics's dZ
+        dz = dz - box[1] * np.round(dz / box[1])
+    lbm_v = {"dZ": dz, "dX": 0.5 * (xb - xa)}
+    rows = []
+    for q in PAIR:
+        bv = np.interp(t, run.diagnostics["t"], run.diagnostics[q])
+        rows += [(float(tk), 0, 0, q, float(lbm_v[q][k]), float(bv[k])) for k, tk in enumerate(t)]
     return rows
 
 
@@ -103,6 +129,8 @@ def study_band(traj, runs):
 
 
 def _bics_series(run, j, q):
+    if q in PAIR:
+        return run.diagnostics["t"], run.diagnostics[q]
     c = run.cell(j)
     if q == "x":
         return c["t"], c["x"]
@@ -131,7 +159,8 @@ def write(rows, out, label, run=None, band=None):
             last = max(sel, key=lambda r: r[0])
             b = band.get((last[0], cid, q))
             width = f"{b[1] - b[0]:.3g}" if b else ""
-            lines.append(f"| {q} | {cid}, {sel[0][2]} | {big[5] - big[4]:+.4g} | {big[0]:.3g} | {last[5] - last[4]:+.4g} | {last[0]:.3g} | {width} |")
+            who = "pair" if q in PAIR else f"{cid}, {sel[0][2]}"
+            lines.append(f"| {q} | {who} | {big[5] - big[4]:+.4g} | {big[0]:.3g} | {last[5] - last[4]:+.4g} | {last[0]:.3g} | {width} |")
     with open(os.path.join(out, "compare.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     import matplotlib
@@ -142,7 +171,9 @@ def write(rows, out, label, run=None, band=None):
     for ax, q in zip(axes[:, 0], qs):
         for cid in sorted({r[1] for r in rows}):
             sel = sorted((r for r in rows if r[3] == q and r[1] == cid), key=lambda r: r[0])
-            ax.plot([r[0] for r in sel], [r[4] for r in sel], "o", ms=3, label=f"{label} cell {cid}")
+            if not sel:
+                continue
+            ax.plot([r[0] for r in sel], [r[4] for r in sel], "o", ms=3, label=f"{label} " + ("pair" if q in PAIR else f"cell {cid}"))
             inb = [r for r in sel if (r[0], cid, q) in band]
             if inb:
                 ax.fill_between([r[0] for r in inb], [band[(r[0], cid, q)][0] for r in inb],

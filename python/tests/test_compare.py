@@ -55,7 +55,11 @@ def test_own_trajectories_compare_to_round_off(run_dir, tmp_path):
     assert r == 0
     rows = compare.compare(bics.lbm.read_trajectories(str(tmp_path / "t.csv"), 2.0, 0.5), run)
     assert {r[3] for r in rows} == set(compare.QUANTITIES)
-    assert max(abs(r[5] - r[4]) for r in rows) < 1e-12
+    assert max(abs(r[5] - r[4]) for r in rows if r[3] not in compare.PAIR) < 1e-12
+    # the pair's dZ and dX from the cells' centroids against diagnostics.csv's own columns, both
+    # printed to 12 digits
+    assert max(abs(r[5] - r[4]) for r in rows if r[3] in compare.PAIR) < 1e-10
+    assert {r[1] for r in rows if r[3] in compare.PAIR} == {0}
     assert len({r[0] for r in rows}) == 6  # every second of 11 output times
     for f in ("compare.csv", "compare.md", "compare.png"):
         assert (tmp_path / "out" / f).exists()
@@ -67,9 +71,12 @@ def test_a_shift_shows_as_itself(run_dir, tmp_path):
     rows = compare.compare(bics.lbm.read_trajectories(str(tmp_path / "t.csv"), 2.0, 0.5), run)
     dx2 = [r[5] - r[4] for r in rows if r[3] == "x" and r[1] == 2]
     np.testing.assert_allclose(dx2, -0.01, atol=1e-12)
-    assert max(abs(r[5] - r[4]) for r in rows if not (r[3] == "x" and r[1] == 2)) < 1e-12
+    # and in the pair's dX as half of it (dZ unchanged)
+    np.testing.assert_allclose([r[5] - r[4] for r in rows if r[3] == "dX"], -0.005, atol=1e-10)
+    assert max(abs(r[5] - r[4]) for r in rows if r[3] == "dZ") < 1e-10
+    assert max(abs(r[5] - r[4]) for r in rows if not (r[3] == "x" and r[1] == 2) and r[3] not in compare.PAIR) < 1e-12
     # the cells are paired by their position across the gap, whatever their order in the file
-    assert {(r[1], r[2]) for r in rows} == {(1, 1), (2, 2)}
+    assert {(r[1], r[2]) for r in rows if r[3] not in compare.PAIR} == {(1, 1), (2, 2)}
 
 
 def test_refusals(run_dir, tmp_path):
@@ -144,6 +151,8 @@ def test_the_band_of_a_study(run_dir, tmp_path):
         lo, hi, b = float(r["study_lo"]), float(r["study_hi"]), float(r["bics"])
         if r["quantity"] == "x" and r["lbm_cell"] == "2":
             assert lo == pytest.approx(b, abs=1e-12) and hi == pytest.approx(b + 0.02, abs=1e-9)
+        elif r["quantity"] == "dX":  # diagnostics.csv's dX was not changed with cell 2's x
+            assert lo == pytest.approx(b, abs=1e-12) and hi == pytest.approx(b, abs=1e-12)
         else:
             assert lo == pytest.approx(b, abs=1e-12) and hi == pytest.approx(b, abs=1e-12)
     assert "study band at that t" in (out / "compare.md").read_text()
