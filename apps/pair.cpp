@@ -197,7 +197,7 @@ int pair(const Args& args) {
           "--wall-smooth must be table or spectral (got '" + wall_smooth + "')");
   require(wall_smooth != "spectral" || !box.empty(), "--wall-smooth spectral needs a periodic box; remove --box none or it");
   if (wall_smooth.empty())
-    wall_smooth = !box.empty() && std::min(box[0], box[1]) >= 12.0 ? "spectral" : "table";
+    wall_smooth = !box.empty() && scene::spectral_smooth_pays(box[0], box[1]) ? "spectral" : "table";
 
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0;

@@ -251,7 +251,7 @@ void TwoWallSpectralSum::interpolate(const Field& f, const Points& x, Points& u)
 //   B q = -S^F(R) q + 2 h [-(h/2)(c1psi qm + c2psi R (R.qm)) - nh c1psi (R.qm)
 //                          + c2chi (qm R_n + qm_n R + nh (R.qm)) + c3chi R R_n (R.qm)])
 void TwoWallSpectralSum::add_screened(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& q,
-                                      double sign, Eigen::Vector3d& u) const {
+                                      Eigen::Vector3d& u) const {
   const double xi = sp_.xi();
   const Eigen::Vector3d r = x - y;
   const ScreenedRadial c = hasimoto_radial_tabulated(r.norm(), xi);
@@ -269,14 +269,14 @@ void TwoWallSpectralSum::add_screened(const Eigen::Vector3d& x, const Eigen::Vec
     t[0] += side * (-b.c1psi * Rq + b.c2chi * Rq);
     v += -((b.psi - b.c1chi) * q - b.c2chi * Rq_all * R) + 2 * h * t;
   }
-  u += sign * v;
+  u += v;
 }
 
 void TwoWallSpectralSum::subtract_near(const Points& x, const Points& y, const Points& q, Points& u) const {
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
     Eigen::Vector3d acc = Eigen::Vector3d::Zero();
     const Eigen::Vector3d xt = x.row(i).transpose();
-    for (Eigen::Index j = 0; j < y.rows(); ++j) add_screened(xt, y.row(j).transpose(), q.row(j).transpose(), 1.0, acc);
+    for (Eigen::Index j = 0; j < y.rows(); ++j) add_screened(xt, y.row(j).transpose(), q.row(j).transpose(), acc);
     u.row(i) -= acc.transpose();
   }
 }

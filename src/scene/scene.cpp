@@ -367,12 +367,11 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.numerics.kernel_tol = num.number("kernel_tol", 1e-6, 1e-11, 1e-3, false);
   s.numerics.kernel_cache = num.text("kernel_cache", "");
   s.numerics.wall_order = num.integer("wall_order", s.numerics.p, 2, s.numerics.p);
-  // "auto": the spectral smooth part where it pays, in the periodic box between two walls whose
-  // shorter side is 12 R or more (its setup grows as the box shrinks), the table otherwise
+  // "auto": the spectral smooth part where it pays (spectral_smooth_pays), the table otherwise
   s.numerics.wall_smooth = num.choice("wall_smooth", "auto", {"auto", "table", "spectral"});
   if (s.numerics.wall_smooth == "auto")
     s.numerics.wall_smooth = s.walls == "two" && s.lateral == "periodic" && s.numerics.kernel == "fast" &&
-                                     std::min(s.box_y, s.box_z) >= 12.0
+                                     spectral_smooth_pays(s.box_y, s.box_z)
                                  ? "spectral"
                                  : "table";
   else if (s.numerics.wall_smooth == "spectral") {

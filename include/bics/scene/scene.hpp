@@ -99,6 +99,10 @@ std::string describe(const Scene& s);
 /// same kernel to its tolerance) and the whole [output] table.
 std::vector<std::pair<std::string, std::string>> definition(const Scene& s);
 
+/// numerics.wall_smooth = "auto" in a periodic box between two walls: the spectral smooth part
+/// where it pays, in boxes whose shorter side is 12 R or more (its setup grows as the box shrinks).
+inline bool spectral_smooth_pays(double box_y, double box_z) { return box_y >= 12.0 && box_z >= 12.0; }
+
 /// The initial (stress-free reference) shape of a cell at order p: its model's reference shape,
 /// symmetry axis turned to `axis`, centroid at `center`.
 sh::ShVector initial_shape(const CellConfig& c, int p);
