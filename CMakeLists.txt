@@ -95,6 +95,8 @@ target_include_directories(bics_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig::FFTW
                       PkgConfig::HDF5 MPI::MPI_CXX PRIVATE PkgConfig::TOMLPP bics_warnings)
+# the pair sums vectorize across sources (include/bics/util/simd.hpp)
+target_compile_options(bics_core PRIVATE -fopenmp-simd -fno-math-errno)
 
 # ---- the command line -----------------------------------------------------------------
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp

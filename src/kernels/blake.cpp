@@ -6,6 +6,7 @@
 
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
+#include "bics/util/simd.hpp"
 
 namespace bics::kernels {
 
@@ -160,8 +161,8 @@ WallScalars blake_image_scalars(double rho, double xt, double xs, double wall_x,
   return w;
 }
 
-void add_blake_image_stokeslets(const Points& x, const Points& y, const Points& q, Points& u, const double* wall_x,
-                                const int* side, int walls) {
+BICS_PAIR_KERNEL void add_blake_image_stokeslets(const Points& x, const Points& y, const Points& q, Points& u,
+                                                 const double* wall_x, const int* side, int walls) {
   // The header's image terms applied to q in local axes (tangential 1, 2; normal n = side (x - x_w)),
   // with v = M q = (q1, q2, -qn) and (v . grad) of the bracket written out:
   //   u_i = -q_i/R - R_i (R.q)/R^3 + 2h { h [v_i/R^3 - 3 R_i (v.R)/R^5] - (v_i R_n + R_i v_n)/R^3
@@ -172,6 +173,7 @@ void add_blake_image_stokeslets(const Points& x, const Points& y, const Points& 
     for (int w = 0; w < walls; ++w) {
       const double sd = side[w], tn = sd * (xt0 - wall_x[w]);
       double a1 = 0, a2 = 0, an = 0;
+#pragma omp simd reduction(+ : a1, a2, an)
       for (Eigen::Index s = 0; s < y.rows(); ++s) {
         const double h = sd * (y(s, 0) - wall_x[w]);
         const double R1 = xt1 - y(s, 1), R2 = xt2 - y(s, 2), Rn = tn + h;

@@ -2,12 +2,14 @@
 
 #include "bics/kernels/kernel.hpp"
 #include "bics/util/log.hpp"
+#include "bics/util/simd.hpp"
 
 namespace bics::kernels {
 
-Eigen::Vector3d stokeslet_sum(const Eigen::Vector3d& x, const Points& y, const Points& q) {
+BICS_PAIR_KERNEL Eigen::Vector3d stokeslet_sum(const Eigen::Vector3d& x, const Points& y, const Points& q) {
   double u0 = 0, u1 = 0, u2 = 0;
   const Eigen::Index n = y.rows();
+#pragma omp simd reduction(+ : u0, u1, u2)
   for (Eigen::Index s = 0; s < n; ++s) {
     const double r0 = x[0] - y(s, 0), r1 = x[1] - y(s, 1), r2 = x[2] - y(s, 2);
     const double r2s = r0 * r0 + r1 * r1 + r2 * r2;
@@ -20,9 +22,10 @@ Eigen::Vector3d stokeslet_sum(const Eigen::Vector3d& x, const Points& y, const P
   return {u0, u1, u2};
 }
 
-Eigen::Vector3d stresslet_sum(const Eigen::Vector3d& x, const Points& y, const Points& n, const Points& m) {
+BICS_PAIR_KERNEL Eigen::Vector3d stresslet_sum(const Eigen::Vector3d& x, const Points& y, const Points& n, const Points& m) {
   double u0 = 0, u1 = 0, u2 = 0;
   const Eigen::Index ns = y.rows();
+#pragma omp simd reduction(+ : u0, u1, u2)
   for (Eigen::Index s = 0; s < ns; ++s) {
     // rhat = y - x
     const double r0 = y(s, 0) - x[0], r1 = y(s, 1) - x[1], r2 = y(s, 2) - x[2];

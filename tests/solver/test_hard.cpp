@@ -164,7 +164,9 @@ TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsa
   // one red cell (nu = 0.64, Skalak C = 200, the paper's Ca) at the origin of unbounded shear: by
   // symmetry its centroid stays there. p = 6, ROS2 at dt = 0.01 for half a strain unit. The scene
   // resolves upsample to 3 for such a membrane; with upsample = 2 the loads alias and the cell
-  // swims off (measured: 1.0 R by t = 0.25), at p = 8 and 10 within two strain units. (p = 6 is
+  // swims off, at p = 8 and 10 within two strain units: at p = 6 by 1.0 R at t = 0.25, or its
+  // volume runs away by t = 0.14 (which of the two depends on round-off, on the CPU's vector
+  // instructions: the aliased run is unstable either way). (p = 6 is
   // too coarse for this cell even at upsample 3, where the asymmetry grows slowly: a short check of
   // the default; docs/membrane.md has the p = 8 runs.)
   const std::string cell = "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nC = 200.0\nCa = 0.15\n"
@@ -178,11 +180,18 @@ TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsa
     volume_error = std::abs(sim.drift()[0].volume_error);
     return surface::Surface(tp, sim.shapes()[0]).centroid().norm();
   };
-  double dv3 = 0, dv2 = 0;
-  const double d3 = drift("", dv3), d2 = drift("upsample = 2\n", dv2);
-  INFO("centroid moved " << d3 << " R at the default upsample, " << d2 << " R at 2; volume errors " << dv3 << ", " << dv2);
+  double dv3 = 0, dv2 = 0, d2 = 0;
+  const double d3 = drift("", dv3);
+  std::string failed;
+  try {
+    d2 = drift("upsample = 2\n", dv2);
+  } catch (const std::exception& e) {
+    failed = e.what();
+  }
+  INFO("centroid moved " << d3 << " R at the default upsample, " << d2 << " R at 2; volume errors " << dv3 << ", " << dv2
+                         << "; at 2: " << failed);
   CHECK(scene::parse_scene(cell, "stiff.toml").numerics.upsample == 3);
   CHECK(d3 < 1e-6);
   CHECK(dv3 < 1e-4);
-  CHECK(d2 > 0.1);
+  CHECK((d2 > 0.1 || failed.find("went unstable") != std::string::npos));
 }
