@@ -2,6 +2,10 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
+
+#include "bics/util/simd.hpp"
 
 namespace bics::kernels {
 
@@ -75,57 +79,6 @@ ScreenedRadial hasimoto_radial(double r, double xi) {
   return c;
 }
 
-namespace {
-// the six coefficients at xi = 1 as functions of u on [0, 6]: per interval of width 1/8 the
-// polynomial of degree 10 in t = 16 (u - centre) in [-1, 1] through the Chebyshev points
-constexpr int kDeg = 10, kIntervals = 48;
-constexpr double kWidth = 0.125, kUmax = kIntervals * kWidth;
-struct RadialTable {
-  double c[kIntervals][6][kDeg + 1];
-  RadialTable() {
-    Eigen::Matrix<double, kDeg + 1, kDeg + 1> V;
-    double t[kDeg + 1];
-    for (int a = 0; a <= kDeg; ++a) {
-      t[a] = std::cos(M_PI * (2 * a + 1) / (2.0 * (kDeg + 1)));
-      for (int b = 0; b <= kDeg; ++b) V(a, b) = std::pow(t[a], b);
-    }
-    const auto lu = V.fullPivLu();
-    for (int i = 0; i < kIntervals; ++i) {
-      Eigen::Matrix<double, kDeg + 1, 6> f;
-      for (int a = 0; a <= kDeg; ++a) {
-        const ScreenedRadial v = hasimoto_radial((i + 0.5 + 0.5 * t[a]) * kWidth, 1.0);
-        f.row(a) << v.c1chi, v.c2chi, v.c3chi, v.psi, v.c1psi, v.c2psi;
-      }
-      const Eigen::Matrix<double, kDeg + 1, 6> co = lu.solve(f);
-      for (int k = 0; k < 6; ++k)
-        for (int b = 0; b <= kDeg; ++b) c[i][k][b] = co(b, k);
-    }
-  }
-};
-}  // namespace
-
-ScreenedRadial hasimoto_radial_tabulated(double r, double xi) {
-  static const RadialTable table;
-  const double u = xi * r, x3 = xi * xi * xi, x5 = x3 * xi * xi;
-  ScreenedRadial c;
-  if (u >= kUmax) {  // the unscreened coefficients of |r|: 1/r, -1/r^3, 3/r^5, 2/r, -2/r^3, 6/r^5
-    const double ir = 1.0 / r, ir3 = ir * ir * ir, ir5 = ir3 * ir * ir;
-    c.c1chi = ir, c.c2chi = -ir3, c.c3chi = 3.0 * ir5, c.psi = 2.0 * ir, c.c1psi = -2.0 * ir3, c.c2psi = 6.0 * ir5;
-    return c;
-  }
-  const int i = int(u / kWidth);
-  const double t = 2.0 * (u / kWidth - i) - 1.0;
-  double v[6];
-  for (int k = 0; k < 6; ++k) {
-    const double* a = table.c[i][k];
-    double s = a[kDeg];
-    for (int b = kDeg - 1; b >= 0; --b) s = s * t + a[b];
-    v[k] = s;
-  }
-  c.c1chi = xi * v[0], c.c2chi = x3 * v[1], c.c3chi = x5 * v[2], c.psi = xi * v[3], c.c1psi = x3 * v[4], c.c2psi = x5 * v[5];
-  return c;
-}
-
 Eigen::Matrix3d stokeslet_far(const Eigen::Vector3d& r, double xi) {
   const ScreenedRadial c = hasimoto_radial(r.norm(), xi);
   return (c.psi - c.c1chi) * Eigen::Matrix3d::Identity() - c.c2chi * r * r.transpose();
@@ -153,6 +106,102 @@ Eigen::Matrix3d blake_image_far(const Eigen::Vector3d& x, const Eigen::Vector3d&
   Eigen::Matrix3d Pm = Eigen::Matrix3d::Zero();
   Pm(0, 2) = side, Pm(1, 0) = 1.0, Pm(2, 1) = 1.0;
   return Pm * Gl * Pm.transpose();
+}
+
+namespace {
+// The five combinations the pair sums need, at xi = 1 as functions of u: psi - c1chi, c2chi,
+// c3chi, c1psi, c2psi; per interval of width 1/16 on [0, 6) the polynomial of degree 7 in t in
+// [-1, 1] through the Chebyshev points (1e-13 of each), its coefficients by degree in eight lanes
+// (the last three zero), so that one Horner step evaluates all five at once.
+constexpr int kLanes = 8, kLaneDeg = 7, kLaneIntervals = 96;
+constexpr double kLaneWidth = 1.0 / 16, kLaneUmax = kLaneIntervals * kLaneWidth;
+struct LaneTable {
+  alignas(64) double c[kLaneIntervals][kLaneDeg + 1][kLanes];
+  LaneTable() {
+    Eigen::Matrix<double, kLaneDeg + 1, kLaneDeg + 1> V;
+    double t[kLaneDeg + 1];
+    for (int a = 0; a <= kLaneDeg; ++a) {
+      t[a] = std::cos(M_PI * (2 * a + 1) / (2.0 * (kLaneDeg + 1)));
+      for (int b = 0; b <= kLaneDeg; ++b) V(a, b) = std::pow(t[a], b);
+    }
+    const auto lu = V.fullPivLu();
+    for (int i = 0; i < kLaneIntervals; ++i) {
+      Eigen::Matrix<double, kLaneDeg + 1, 5> f;
+      for (int a = 0; a <= kLaneDeg; ++a) {
+        const ScreenedRadial v = hasimoto_radial((i + 0.5 + 0.5 * t[a]) * kLaneWidth, 1.0);
+        f.row(a) << v.psi - v.c1chi, v.c2chi, v.c3chi, v.c1psi, v.c2psi;
+      }
+      const Eigen::Matrix<double, kLaneDeg + 1, 5> co = lu.solve(f);
+      for (int b = 0; b <= kLaneDeg; ++b)
+        for (int l = 0; l < kLanes; ++l) c[i][b][l] = l < 5 ? co(b, l) : 0.0;
+    }
+  }
+};
+
+// The first `lanes` combinations at distance r (scaled by xi, xi^3, xi^5, xi^3, xi^5): Horner's
+// rule on a vector of two lanes (the Stokeslet's two) or of all eight; beyond the table the
+// unscreened values 1/r, -1/r^3, 3/r^5, -2/r^3, 6/r^5.
+typedef double Lanes2 __attribute__((vector_size(16)));
+typedef double Lanes8 __attribute__((vector_size(64)));
+template <int lanes>
+inline void lane_radial(const LaneTable& T, double r, double xi, const double* scale, double* out) {
+  const double u = xi * r;
+  if (u >= kLaneUmax) {
+    const double ir = 1.0 / r, ir3 = ir * ir * ir, ir5 = ir3 * ir * ir;
+    const double v[5] = {ir, -ir3, 3.0 * ir5, -2.0 * ir3, 6.0 * ir5};
+    for (int l = 0; l < lanes; ++l) out[l] = v[l];
+    return;
+  }
+  const int i = int(u * (1.0 / kLaneWidth));
+  const double t = 2.0 * (u * (1.0 / kLaneWidth) - i) - 1.0;
+  const double(*a)[kLanes] = T.c[i];
+  using V = std::conditional_t<(lanes <= 2), Lanes2, Lanes8>;
+  V s, c;
+  std::memcpy(&s, a[kLaneDeg], sizeof(V));
+  for (int b = kLaneDeg - 1; b >= 0; --b) {
+    std::memcpy(&c, a[b], sizeof(V));
+    s = s * t + c;
+  }
+  for (int l = 0; l < lanes; ++l) out[l] = s[l] * scale[l];
+}
+}  // namespace
+
+BICS_PAIR_KERNEL void add_two_wall_far(const double x[3], const double* const y[3], const double* const q[3],
+                                       std::size_t n, double W, double xi, double u[3]) {
+  static const LaneTable table;
+  const double x3 = xi * xi * xi, x5 = x3 * xi * xi;
+  const double scale[kLanes] = {xi, x3, x5, x3, x5, 0.0, 0.0, 0.0};
+  const double* const y0s = y[0];
+  const double* const y1s = y[1];
+  const double* const y2s = y[2];
+  const double* const q0s = q[0];
+  const double* const q1s = q[1];
+  const double* const q2s = q[2];
+  double u0 = 0.0, u1 = 0.0, u2 = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double y0 = y0s[j], q0 = q0s[j], q1 = q1s[j], q2 = q2s[j];
+    const double r1 = x[1] - y1s[j], r2 = x[2] - y2s[j], r0 = x[0] - y0, rho2 = r1 * r1 + r2 * r2;
+    double c[5];
+    // the screened Stokeslet: (psi - c1chi) q - c2chi (r.q) r
+    lane_radial<2>(table, std::sqrt(r0 * r0 + rho2), xi, scale, c);
+    const double rq = r0 * q0 + r1 * q1 + r2 * q2;
+    u0 += c[0] * q0 - c[1] * rq * r0, u1 += c[0] * q1 - c[1] * rq * r1, u2 += c[0] * q2 - c[1] * rq * r2;
+    // each wall's screened image, from the mirror point (wall at -side W/2, source height h):
+    // -S^F(R) q + 2 h [-(h/2)(c1psi qm + c2psi R (R.qm)) - nh c1psi (R.qm)
+    //                  + c2chi (qm R_n + qm_n R + nh (R.qm)) + c3chi R R_n (R.qm)], qm = (-q0, q1, q2)
+    for (int side = 1; side >= -1; side -= 2) {
+      const double h = side * y0 + 0.5 * W, R0 = x[0] + y0 + side * W;
+      lane_radial<5>(table, std::sqrt(R0 * R0 + rho2), xi, scale, c);
+      const double Rqm = -R0 * q0 + r1 * q1 + r2 * q2, Rq = R0 * q0 + r1 * q1 + r2 * q2, Rn = side * R0;
+      const double a = -0.5 * h * c[3] + c[1] * Rn;                                 // multiplies qm
+      const double b = -0.5 * h * c[4] * Rqm - side * c[1] * q0 + c[2] * Rn * Rqm;  // multiplies R
+      const double t0 = -a * q0 + b * R0 + side * (c[1] - c[3]) * Rqm;
+      u0 += -(c[0] * q0 - c[1] * Rq * R0) + 2.0 * h * t0;
+      u1 += -(c[0] * q1 - c[1] * Rq * r1) + 2.0 * h * (a * q1 + b * r1);
+      u2 += -(c[0] * q2 - c[1] * Rq * r2) + 2.0 * h * (a * q2 + b * r2);
+    }
+  }
+  u[0] += u0, u[1] += u1, u[2] += u2;
 }
 
 }  // namespace bics::kernels

@@ -154,6 +154,7 @@ TwoWallSpectralSum::Field TwoWallSpectralSum::spread(const Points& y, const Poin
     for (int s = 0; s < w; ++s)
       for (int t = 0; t < w; ++t) gyz[s * w + t] = st.gy[s] * st.gz[t];
     lagrange(y(j, 0), l.data());
+    const bool contiguous = st.jz[w - 1] == st.jz[0] + w - 1;
     for (int b = 0; b < nx_; ++b)
       for (int c = 0; c < 3; ++c) {
         const double v = l[b] * q(j, c);
@@ -161,7 +162,12 @@ TwoWallSpectralSum::Field TwoWallSpectralSum::spread(const Points& y, const Poin
         for (int s = 0; s < w; ++s) {
           double* row = g + std::size_t(st.jy[s]) * mrz_;
           const double* k = gyz.data() + s * w;
-          for (int t = 0; t < w; ++t) row[st.jz[t]] += v * k[t];
+          if (contiguous) {  // the stencil does not wrap along z: a loop that vectorizes
+            double* r0 = row + st.jz[0];
+            for (int t = 0; t < w; ++t) r0[t] += v * k[t];
+          } else {
+            for (int t = 0; t < w; ++t) row[st.jz[t]] += v * k[t];
+          }
         }
       }
   }
@@ -172,6 +178,7 @@ TwoWallSpectralSum::Field TwoWallSpectralSum::spread(const Points& y, const Poin
   const double norm = 1.0 / (double(mry_) * mrz_), area = Ly_ * Lz_;
   std::vector<cd> out(modes_.size() * nch);
   std::vector<cd> F(nch);
+  std::vector<double> fr(nx_), fi(nx_), kr(nx_), ki(nx_), tr(nx_), ti(nx_);
   for (std::size_t i = 0; i < modes_.size(); ++i) {
     const HalfMode& h = modes_[i];
     const std::size_t at = std::size_t((h.a % mry_ + mry_) % mry_) * (mrz_ / 2 + 1) + h.c;
@@ -189,15 +196,32 @@ TwoWallSpectralSum::Field TwoWallSpectralSum::spread(const Points& y, const Poin
         U[3 * a] = ux, U[3 * a + 1] = uy, U[3 * a + 2] = uz;
       }
     } else {
+      // in the mode's frame (n, k along the wavevector, t across it): the moments' components,
+      // then U_a = sum_b T_ab F_b in real arithmetic (a loop the compiler vectorizes)
       const double k = std::hypot(h.ky, h.kz), cy = h.ky / k, cz = h.kz / k;
       const TwoWallSpectral::Mode* T = table_.data() + std::size_t(h.m) * n2;
+      for (int b = 0; b < nx_; ++b) {
+        const cd fk = cy * F[3 * b + 1] + cz * F[3 * b + 2], ft = -cz * F[3 * b + 1] + cy * F[3 * b + 2];
+        fr[b] = F[3 * b].real(), fi[b] = F[3 * b].imag(), kr[b] = fk.real(), ki[b] = fk.imag(), tr[b] = ft.real(),
+        ti[b] = ft.imag();
+      }
       for (int a = 0; a < nx_; ++a) {
-        cd un = 0, uk = 0, ut = 0;
+        const TwoWallSpectral::Mode* Ta = T + a * nx_;
+        double unr = 0, uni = 0, ukr = 0, uki = 0, utr = 0, uti = 0;
+#pragma omp simd reduction(+ : unr, uni, ukr, uki, utr, uti)
         for (int b = 0; b < nx_; ++b) {
-          const TwoWallSpectral::Mode& t = T[a * nx_ + b];
-          const cd fn = F[3 * b], fk = cy * F[3 * b + 1] + cz * F[3 * b + 2], ft = -cz * F[3 * b + 1] + cy * F[3 * b + 2];
-          un += t.nn * fn + t.nk * fk, uk += t.kn * fn + t.kk * fk, ut += t.tt * ft;
+          const TwoWallSpectral::Mode& t = Ta[b];
+          const double nnr = t.nn.real(), nni = t.nn.imag(), nkr = t.nk.real(), nki = t.nk.imag();
+          const double knr = t.kn.real(), kni = t.kn.imag(), kkr = t.kk.real(), kki = t.kk.imag();
+          const double ttr = t.tt.real(), tti = t.tt.imag();
+          unr += nnr * fr[b] - nni * fi[b] + nkr * kr[b] - nki * ki[b];
+          uni += nnr * fi[b] + nni * fr[b] + nkr * ki[b] + nki * kr[b];
+          ukr += knr * fr[b] - kni * fi[b] + kkr * kr[b] - kki * ki[b];
+          uki += knr * fi[b] + kni * fr[b] + kkr * ki[b] + kki * kr[b];
+          utr += ttr * tr[b] - tti * ti[b];
+          uti += ttr * ti[b] + tti * tr[b];
         }
+        const cd un(unr, uni), uk(ukr, uki), ut(utr, uti);
         U[3 * a] = un, U[3 * a + 1] = cy * uk - cz * ut, U[3 * a + 2] = cz * uk + cy * ut;
       }
     }
@@ -227,6 +251,7 @@ void TwoWallSpectralSum::interpolate(const Field& f, const Points& x, Points& u)
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
     make_stencil(x(i, 1), x(i, 2), st);
     lagrange(x(i, 0), l.data());
+    const bool contiguous = st.jz[w - 1] == st.jz[0] + w - 1;
     for (int c = 0; c < 3; ++c) {
       double acc = 0.0;
       for (int a = 0; a < nx_; ++a) {
@@ -235,7 +260,13 @@ void TwoWallSpectralSum::interpolate(const Field& f, const Points& x, Points& u)
         for (int r = 0; r < w; ++r) {
           const double* row = g + std::size_t(st.jy[r]) * mrz_;
           double t = 0.0;
-          for (int v = 0; v < w; ++v) t += st.gz[v] * row[st.jz[v]];
+          if (contiguous) {
+            const double* r0 = row + st.jz[0];
+#pragma omp simd reduction(+ : t)
+            for (int v = 0; v < w; ++v) t += st.gz[v] * r0[v];
+          } else {
+            for (int v = 0; v < w; ++v) t += st.gz[v] * row[st.jz[v]];
+          }
           s += st.gy[r] * t;
         }
         acc += l[a] * s;
@@ -245,39 +276,18 @@ void TwoWallSpectralSum::interpolate(const Field& f, const Points& x, Points& u)
   }
 }
 
-// D^F q for one pair, in global axes: the screened Stokeslet and both walls' screened images
-// (screened.hpp's operators applied to q directly; for a wall with unit normal nh into the fluid,
-// source height h, R = x - y* from the mirror point and qm = q with its normal part reversed,
-//   B q = -S^F(R) q + 2 h [-(h/2)(c1psi qm + c2psi R (R.qm)) - nh c1psi (R.qm)
-//                          + c2chi (qm R_n + qm_n R + nh (R.qm)) + c3chi R R_n (R.qm)])
-void TwoWallSpectralSum::add_screened(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& q,
-                                      Eigen::Vector3d& u) const {
-  const double xi = sp_.xi();
-  const Eigen::Vector3d r = x - y;
-  const ScreenedRadial c = hasimoto_radial_tabulated(r.norm(), xi);
-  Eigen::Vector3d v = (c.psi - c.c1chi) * q - c.c2chi * r.dot(q) * r;
-  for (int side : {1, -1}) {
-    const double wall = -0.5 * side * W_, h = side * (y[0] - wall);
-    Eigen::Vector3d R = x - y;
-    R[0] = x[0] - (2 * wall - y[0]);
-    const ScreenedRadial b = hasimoto_radial_tabulated(R.norm(), xi);
-    Eigen::Vector3d qm = q;
-    qm[0] = -q[0];
-    const double Rq = R.dot(qm), Rq_all = R.dot(q), Rn = side * R[0], qmn = side * qm[0];
-    Eigen::Vector3d t = -0.5 * h * (b.c1psi * qm + b.c2psi * Rq * R) + b.c2chi * (Rn * qm + qmn * R) +
-                        b.c3chi * Rn * Rq * R;
-    t[0] += side * (-b.c1psi * Rq + b.c2chi * Rq);
-    v += -((b.psi - b.c1chi) * q - b.c2chi * Rq_all * R) + 2 * h * t;
-  }
-  u += v;
-}
-
 void TwoWallSpectralSum::subtract_near(const Points& x, const Points& y, const Points& q, Points& u) const {
+  const std::size_t n = std::size_t(y.rows());
+  std::vector<double> buf(6 * n);
+  for (std::size_t j = 0; j < n; ++j)
+    for (int c = 0; c < 3; ++c) buf[c * n + j] = y(Eigen::Index(j), c), buf[(3 + c) * n + j] = q(Eigen::Index(j), c);
+  const double* ys[3] = {buf.data(), buf.data() + n, buf.data() + 2 * n};
+  const double* qs[3] = {buf.data() + 3 * n, buf.data() + 4 * n, buf.data() + 5 * n};
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-    const Eigen::Vector3d xt = x.row(i).transpose();
-    for (Eigen::Index j = 0; j < y.rows(); ++j) add_screened(xt, y.row(j).transpose(), q.row(j).transpose(), acc);
-    u.row(i) -= acc.transpose();
+    const double xt[3] = {x(i, 0), x(i, 1), x(i, 2)};
+    double acc[3] = {0.0, 0.0, 0.0};
+    add_two_wall_far(xt, ys, qs, n, W_, sp_.xi(), acc);
+    for (int c = 0; c < 3; ++c) u(i, c) -= acc[c];
   }
 }
 

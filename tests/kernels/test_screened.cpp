@@ -3,7 +3,9 @@
 // decays like a Gaussian, the far part is finite and smooth at coincident points, divergence-free,
 // and the series and closed forms of the radial coefficients agree where they meet.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "bics/kernels/blake.hpp"
 #include "bics/kernels/screened.hpp"
@@ -99,27 +101,52 @@ TEST_CASE("Hasimoto split: the far Stokeslet is divergence-free, the far image h
   }
 }
 
-TEST_CASE("Hasimoto split: the tabulated radial coefficients match the closed forms", "[kernels][screened]") {
-  // relative to each coefficient's own size at that distance (they fall like powers of r), from
-  // coincident points to beyond the table's end at xi r = 6
-  const double xi = 0.7;
-  double worst = 0.0;
-  for (int i = 0; i <= 8000; ++i) {
-    const double r = 1e-3 * i * (i % 7 + 1) / 7.0 / xi;
-    const ScreenedRadial a = hasimoto_radial(r, xi), b = hasimoto_radial_tabulated(r, xi);
-    const double e[6] = {a.c1chi - b.c1chi, a.c2chi - b.c2chi, a.c3chi - b.c3chi, a.psi - b.psi, a.c1psi - b.c1psi, a.c2psi - b.c2psi};
-    const double s[6] = {a.c1chi, a.c2chi, a.c3chi, a.psi, a.c1psi, a.c2psi};
-    for (int k = 0; k < 6; ++k) worst = std::max(worst, std::abs(e[k]) / std::abs(s[k]));
-  }
-  // the closed forms cancel from terms 50 times larger just above xi r = 0.5 (where the series
-  // stops), so there they hold some 1e-13 ... 1e-12 themselves
-  INFO("worst relative difference " << worst);
-  CHECK(worst < 1e-11);
-  // and the table against the 40-digit values (in units of xi, xi^3, xi^5)
-  const double u = 0.51, ref[6] = {1.0377325879238636, -0.64506359573906674, 0.75081773884250501,
-                                   2.9454167225198595, -3.0300302848223981, 4.9814416643735393};
-  const ScreenedRadial t = hasimoto_radial_tabulated(u / xi, xi);
+TEST_CASE("Hasimoto split: the radial coefficients match 40-digit values", "[kernels][screened]") {
+  // just above xi r = 0.5, where the series stops and the closed forms cancel from terms 50 times
+  // larger (in units of xi, xi^3, xi^5)
+  const double xi = 0.7, u = 0.51, ref[6] = {1.0377325879238636, -0.64506359573906674, 0.75081773884250501,
+                                             2.9454167225198595, -3.0300302848223981, 4.9814416643735393};
+  const ScreenedRadial t = hasimoto_radial(u / xi, xi);
   const double got[6] = {t.c1chi / xi, t.c2chi / std::pow(xi, 3), t.c3chi / std::pow(xi, 5),
                          t.psi / xi,   t.c1psi / std::pow(xi, 3), t.c2psi / std::pow(xi, 5)};
   for (int k = 0; k < 6; ++k) CHECK(std::abs(got[k] - ref[k]) < 2e-13 * std::abs(ref[k]));
+}
+
+TEST_CASE("Hasimoto split: the two-wall pair sum from the lane table matches the closed forms", "[kernels][screened]") {
+  // D^F of the Stokeslet and both walls' images (walls at -W/2, W/2), summed over sources from
+  // coincident with the target to beyond the table's end (xi r = 6), sources within 1e-3 of a wall;
+  // relative to each pair's tensor (the closed forms hold some 1e-13 themselves near xi r = 0.5)
+  const double W = 3.0, xi = 0.8;
+  std::vector<double> y[3], q[3];
+  const Vector3d x(0.4, -0.3, 0.2);
+  for (int j = 0; j < 400; ++j) {
+    const double s = 0.37 * j, a = 0.61 * j;
+    Vector3d yj(std::clamp(1.5 * std::sin(s), -1.499, 1.499), 9.0 * std::sin(a) * (j % 3) / 2.0, 0.05 * j * std::cos(a));
+    if (j == 0) yj = x;
+    for (int c = 0; c < 3; ++c) y[c].push_back(yj[c]), q[c].push_back(std::cos(1.3 * j + c));
+  }
+  const double* ys[3] = {y[0].data(), y[1].data(), y[2].data()};
+  const double* qs[3] = {q[0].data(), q[1].data(), q[2].data()};
+  double worst = 0.0;
+  for (std::size_t j = 0; j < y[0].size(); ++j) {
+    const Vector3d yj(y[0][j], y[1][j], y[2][j]), qj(q[0][j], q[1][j], q[2][j]);
+    const Matrix3d D = stokeslet_far(x - yj, xi) + blake_image_far(x, yj, -0.5 * W, 1, xi) + blake_image_far(x, yj, 0.5 * W, -1, xi);
+    const Vector3d want = D * qj;
+    double got[3] = {0.0, 0.0, 0.0};
+    const double* y1[3] = {ys[0] + j, ys[1] + j, ys[2] + j};
+    const double* q1[3] = {qs[0] + j, qs[1] + j, qs[2] + j};
+    add_two_wall_far(x.data(), y1, q1, 1, W, xi, got);
+    worst = std::max(worst, (Vector3d(got[0], got[1], got[2]) - want).norm() / (D.norm() * qj.norm()));
+  }
+  INFO("worst relative difference " << worst);
+  CHECK(worst < 1e-12);
+  // the sum over all sources is the sum of the single ones
+  double all[3] = {0.0, 0.0, 0.0}, one[3] = {0.0, 0.0, 0.0};
+  add_two_wall_far(x.data(), ys, qs, y[0].size(), W, xi, all);
+  for (std::size_t j = 0; j < y[0].size(); ++j) {
+    const double* y1[3] = {ys[0] + j, ys[1] + j, ys[2] + j};
+    const double* q1[3] = {qs[0] + j, qs[1] + j, qs[2] + j};
+    add_two_wall_far(x.data(), y1, q1, 1, W, xi, one);
+  }
+  for (int c = 0; c < 3; ++c) CHECK(std::abs(all[c] - one[c]) < 1e-12 * (std::abs(one[c]) + 1.0));
 }

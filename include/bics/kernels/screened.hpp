@@ -9,6 +9,7 @@
 // an Ewald-type evaluation of the two-wall kernel (docs/walls.md, "A spectral smooth part"):
 // D^R summed directly where it is not negligible, the rest per lateral wavenumber.
 #include <Eigen/Core>
+#include <cstddef>
 
 namespace bics::kernels {
 
@@ -19,10 +20,15 @@ struct ScreenedRadial {
   double c1chi, c2chi, c3chi, psi, c1psi, c2psi;
 };
 ScreenedRadial hasimoto_radial(double r, double xi);
-/// The same from a table: piecewise polynomials of degree 10 in xi r on intervals of 1/8 up to
-/// xi r = 6, beyond it the unscreened values (the screening's share there is below 1e-15). For
-/// sums over many pairs (about 3 times cheaper than the error function and exponential).
-ScreenedRadial hasimoto_radial_tabulated(double r, double xi);
+
+/// u += sum_j D^F(x, y_j) q_j over n sources, D^F the far part of the Stokeslet and of both walls'
+/// Blake images (walls at x_0 = -W/2 and W/2, stokeslet_far plus blake_image_far of each wall):
+/// the sum over the near image that TwoWallSpectralSum subtracts. Sources and densities by
+/// component (y[c][j], q[c][j]); the radial coefficients from a table in lanes (five combinations
+/// in one Horner step), a quarter of the cost per pair of the same
+/// through hasimoto_radial's closed forms.
+void add_two_wall_far(const double x[3], const double* const y[3], const double* const q[3], std::size_t n, double W,
+                      double xi, double u[3]);
 
 /// The far part S^F of the free-space Stokeslet (u = S F/(8 pi mu)) at separation r = x - y:
 /// delta_ij (psi - c1chi) - c2chi r_i r_j; at r = 0 it is 4 xi/sqrt(pi) I.

@@ -121,7 +121,6 @@ class TwoWallSpectralSum {
   };
   void make_stencil(double py, double pz, Stencil& st) const;
   static double wrap_(double v, double L);
-  void add_screened(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& q, Eigen::Vector3d& u) const;
 };
 
 }  // namespace bics::kernels
