@@ -155,7 +155,10 @@ nlohmann::ordered_json resolved_json(const scene::Scene& s, const std::vector<st
   r["numerics"]["t_end"] = s.numerics.t_end;
   r["numerics"]["volume_correction"] = s.numerics.volume_correction;
   if (!s.numerics.kernel_cache.empty()) r["numerics"]["kernel_cache"] = s.numerics.kernel_cache;
-  if (s.walls == "two" && s.lateral == "periodic") r["numerics"]["wall_smooth"] = s.numerics.wall_smooth;
+  if (s.walls == "two" && s.lateral == "periodic") {
+    r["numerics"]["wall_smooth"] = s.numerics.wall_smooth;
+    if (s.numerics.wall_smooth == "spectral") r["numerics"]["pair_cutoff"] = s.numerics.pair_cutoff;
+  }
   r["output"] = {{"every", s.output.every},
                  {"checkpoint_every", s.output.checkpoint_every},
                  {"checkpoints_kept", s.output.checkpoints_kept},
@@ -318,7 +321,7 @@ int run(const Args& args) {
                     ckpts.back().string() + " -o NEW_DIR (--allow-changed KEY for a cell parameter)");
       }
     }
-    notes.push_back("resuming: numerics.t_end, numerics.dt, numerics.volume_correction, numerics.kernel_cache, numerics.wall_smooth and [output] are taken from the scene; everything else must match the run");
+    notes.push_back("resuming: numerics.t_end, numerics.dt, numerics.volume_correction, numerics.kernel_cache, numerics.wall_smooth, numerics.pair_cutoff and [output] are taken from the scene; everything else must match the run");
   }
   // --resume: the diagnostics rows up to the checkpoint's time, checked before anything is written
   const fs::path csv = dir / "diagnostics.csv";

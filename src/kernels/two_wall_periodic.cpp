@@ -220,11 +220,14 @@ PeriodicTwoWallKernel::~PeriodicTwoWallKernel() = default;
 void PeriodicTwoWallKernel::enable_spectral_smooth(double tol) {
   // the solver brings each source cell to its image nearest the target cell (by the cells'
   // centres), so the points of any other image are at least half the shorter side less two cell
-  // radii away: 1.3 R bounds a capsule's and a red cell's (the Evans-Fung shape's 1.19 R)
+  // radii away: 1.3 R bounds a capsule's and a red cell's (the Evans-Fung shape's 1.19 R). In
+  // larger boxes d stops at 2.2 W, the pairs' cutoff: beyond it a smaller xi would only lengthen
+  // the pair sums, as the walls' exp(-k W) sets k_max there
   TwoWallSpectral::Options o;
   o.tol = tol;
-  o.min_image_distance = 0.5 * std::min(Ly_, Lz_) - 2.6;
-  require(o.min_image_distance > 1.0, "numerics.wall_smooth = \"spectral\" needs a box whose shorter side exceeds 7.2 R "
+  const double d_box = 0.5 * std::min(Ly_, Lz_) - 2.6;
+  o.min_image_distance = std::min(d_box, 2.2 * base_.gap());
+  require(d_box > 1.0, "numerics.wall_smooth = \"spectral\" needs a box whose shorter side exceeds 7.2 R "
                                       "(cells of radius 1.3 and their images apart); use wall_smooth = \"table\"");
   spectral_ = std::make_unique<TwoWallSpectral>(base_.gap(), Ly_, Lz_, o);
   sum_ = std::make_unique<TwoWallSpectralSum>(*spectral_, tol);

@@ -85,7 +85,7 @@ void add(TwoWallSpectral::Mode& a, const TwoWallSpectral::Mode& b, double normal
 TwoWallSpectral::TwoWallSpectral(double W, double Ly, double Lz, const Options& opt) : W_(W), Ly_(Ly), Lz_(Lz) {
   require(W > 0 && Ly > 0 && Lz > 0, "TwoWallSpectral: the gap and the box must be positive");
   require(opt.tol > 0 && opt.tol < 1e-2, "TwoWallSpectral: the tolerance must lie in (0, 1e-2)");
-  const double d = opt.min_image_distance > 0 ? opt.min_image_distance : 0.5 * std::min(Ly, Lz) - 2.2;
+  const double d = d_ = opt.min_image_distance > 0 ? opt.min_image_distance : 0.5 * std::min(Ly, Lz) - 2.2;
   require(d > 0, "TwoWallSpectral: the box is too small for cells of radius 1.1 to keep their images apart");
   const double L = std::log(1.0 / opt.tol);
   xi_ = std::sqrt(L + 1.5) / d;  // exp(-xi^2 d^2) times its prefactor within tol

@@ -100,6 +100,8 @@ TwoWallSpectralSum::TwoWallSpectralSum(const TwoWallSpectral& sp, double tol, in
 
 TwoWallSpectralSum::~TwoWallSpectralSum() = default;
 
+double TwoWallSpectralSum::cutoff() const { return sp_.cutoff(); }
+
 void TwoWallSpectralSum::lagrange(double x, double* l) const {
   double s = 0.0;
   for (int a = 0; a < nx_; ++a) {

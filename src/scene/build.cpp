@@ -29,6 +29,7 @@ RunModel build(const Scene& s, MPI_Comm comm) {
   d.q_smooth = d.q_singular = q;
   d.gmres_rtol = s.numerics.gmres_rtol;
   d.near_singular = s.numerics.near_singular;
+  d.pair_cutoff = s.numerics.pair_cutoff;
   if (s.walls == "two" && s.numerics.wall_order != p) d.q_wall = s.numerics.wall_order;
   m.solver = std::make_unique<solver::VelocitySolver>(*m.kernel, solver::ShearFlow{s.shear_rate}, d, comm);
   if (s.numerics.semi_implicit())

@@ -347,7 +347,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
 
   const Reader num(sub_table(root, "numerics", name), name, "[numerics]",
                    {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular", "kernel",
-                    "kernel_tol", "kernel_cache", "wall_order", "wall_smooth", "precondition_every", "volume_correction"},
+                    "kernel_tol", "kernel_cache", "wall_order", "wall_smooth", "pair_cutoff", "precondition_every", "volume_correction"},
                    1);
   s.numerics.p = num.integer("p", 12, 4, 64);
   s.numerics.upsample = num.integer("upsample", 2, 1, 4);
@@ -369,6 +369,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.numerics.wall_order = num.integer("wall_order", s.numerics.p, 2, s.numerics.p);
   // "auto": the spectral smooth part where it pays (spectral_smooth_pays), the table otherwise
   s.numerics.wall_smooth = num.choice("wall_smooth", "auto", {"auto", "table", "spectral"});
+  s.numerics.pair_cutoff = num.boolean("pair_cutoff", true);
   if (s.numerics.wall_smooth == "auto")
     s.numerics.wall_smooth = s.walls == "two" && s.lateral == "periodic" && s.numerics.kernel == "fast" &&
                                      spectral_smooth_pays(s.box_y, s.box_z)
@@ -658,7 +659,8 @@ std::string describe(const Scene& s) {
       o << ", no preconditioner";
   }
   if (s.numerics.wall_order != s.numerics.p) o << ", smooth wall part on the order-" << s.numerics.wall_order << " grid";
-  if (s.numerics.wall_smooth == "spectral") o << ", smooth wall part by its Ewald-type split (spectral)";
+  if (s.numerics.wall_smooth == "spectral")
+    o << ", smooth wall part by its Ewald-type split (spectral" << (s.numerics.pair_cutoff ? ", pair cutoff)" : ", every pair)");
   if (s.numerics.volume_correction > 0)
     o << ", volume corrected above |dV/V0| = " << s.numerics.volume_correction;
   o << ", t_end = " << s.numerics.t_end << ", GMRES rtol " << s.numerics.gmres_rtol

@@ -79,7 +79,7 @@ class FarField final : public Term {
     const SourceGrid& g = cells.grid[kUpsampled];
     Points acc = Points::Zero(u.rows(), 3);
     for_each_source_block(g.owner, [&](int gj, auto rows) {
-      if (gj == gi || d.skip(cells, gj)) return;
+      if (gj == gi || d.skip(cells, gj) || ctx.beyond_cutoff(cells, d, gi, gj)) return;
       const Points y = g.y(rows, Eigen::all).rowwise() + ctx.shift(cells, gi, gj);
       kernel_sum(k_, d.layer, cells.xt[i], y, g.n(rows, Eigen::all), d.q[kUpsampled](rows, Eigen::all), acc);
     });
@@ -103,7 +103,7 @@ class NearSingular final : public Term {
     const SourceGrid& g = cells.grid[kUpsampled];
     const Points& xt = cells.xt[i];
     for_each_source_block(g.owner, [&](int gj, auto rows) {
-      if (gj == gi || d.skip(cells, gj)) return;
+      if (gj == gi || d.skip(cells, gj) || ctx.apart(cells, gi, gj, cells.near_zone_all[gj])) return;
       const Eigen::RowVector3d sh = ctx.shift(cells, gi, gj);
       const Points y = g.y(rows, Eigen::all).rowwise() + sh;
       const double zone2 = cells.near_zone_all[gj] * cells.near_zone_all[gj];
@@ -141,7 +141,7 @@ class WallImages final : public Term {
     const SourceGrid& g = cells.grid[kImage];
     Points acc = Points::Zero(u.rows(), 3);
     for_each_source_block(g.owner, [&](int gj, auto rows) {
-      if (d.skip(cells, gj)) return;
+      if (d.skip(cells, gj) || ctx.beyond_cutoff(cells, d, gi, gj)) return;
       const Points y = g.y(rows, Eigen::all).rowwise() + ctx.shift(cells, gi, gj);
       if (d.layer == Layer::single) ctx.kernel.image_stokeslet(cells.xt[i], y, d.q[kImage](rows, Eigen::all), acc);
       else ctx.kernel.image_stresslet(cells.xt[i], y, g.n(rows, Eigen::all), d.q[kImage](rows, Eigen::all), acc);
@@ -209,7 +209,7 @@ class WallSmoothSpectral final : public Term {
     Points acc = Points::Zero(x.rows(), 3);
     sum_.interpolate(field_, x, acc);
     for_each_source_block(g.owner, [&](int gj, auto rows) {
-      if (d.skip(cells, gj)) return;
+      if (d.skip(cells, gj) || ctx.beyond_cutoff(cells, d, gi, gj)) return;
       const Points y = g.y(rows, Eigen::all).rowwise() + ctx.shift(cells, gi, gj);
       sum_.subtract_near(x, y, d.q[kOrderP](rows, Eigen::all), acc);
     });
@@ -226,6 +226,11 @@ class WallSmoothSpectral final : public Term {
 Eigen::RowVector3d Context::shift(const Cells& cells, int gi, int gj) const {
   if (gi == gj) return Eigen::RowVector3d::Zero();
   return kernel.lattice_shift(cells.center_all[gi] - cells.center_all[gj]).transpose();
+}
+
+bool Context::apart(const Cells& cells, int gi, int gj, double dist) const {
+  const Eigen::Vector3d c = cells.center_all[gi] - cells.center_all[gj] - shift(cells, gi, gj).transpose();
+  return c.norm() - cells.radius_all[gi] - cells.radius_all[gj] > dist;
 }
 
 const quadrature::NearField& Context::near_field(const Cells& cells, int gj) const {

@@ -57,6 +57,7 @@ struct Cells {
   std::vector<bool> f_zero_all;
   std::vector<double> near_zone_all;
   std::vector<Eigen::Vector3d> center_all;
+  std::vector<double> radius_all;  // the largest distance of a cell's points from that mean
   // near-singular evaluation: every cell's shape, and the near fields, made when first needed
   std::vector<sh::ShVector> x_all;
   mutable std::map<int, std::unique_ptr<quadrature::NearField>> near;
@@ -83,8 +84,18 @@ struct Context {
   const Discretization& d;
   const sh::ShTransform &tp, &tq, &tnear, &tw;
   const quadrature::SingularQuadrature& singular;
+  /// The single layer's pair cutoff (0: none): with the spectral smooth part, beyond it the field
+  /// of all sources holds a source cell's whole contribution to within the kernel's tolerance.
+  double cutoff = 0.0;
   /// The lattice shift that brings source cell gj nearest target cell gi (periodic kernels).
   Eigen::RowVector3d shift(const Cells& cells, int gi, int gj) const;
+  /// Whether every point of cell gj (at its image nearest gi) is further than dist from every
+  /// point of cell gi, by their bounding spheres.
+  bool apart(const Cells& cells, int gi, int gj, double dist) const;
+  /// Whether the single layer of cell gj reaches cell gi through the field alone (beyond cutoff).
+  bool beyond_cutoff(const Cells& cells, const Density& density, int gi, int gj) const {
+    return cutoff > 0.0 && density.layer == Layer::single && gi != gj && apart(cells, gi, gj, cutoff);
+  }
   /// The near field of global cell gj, made on first use.
   const quadrature::NearField& near_field(const Cells& cells, int gj) const;
 };

@@ -4,6 +4,7 @@
 #include <map>
 #include <numbers>
 
+#include "bics/kernels/two_wall_spectral.hpp"
 #include "bics/solver/krylov.hpp"
 #include "terms.hpp"
 #include "bics/util/error.hpp"
@@ -172,6 +173,13 @@ Cells VelocitySolver::make_cells(const std::vector<sh::ShVector>& x, const std::
     ++count[up.owner[s]];
   }
   for (int j = 0; j < ncells; ++j) cells.center_all[j] /= std::max(count[j], 1);
+  // bounding radii, from the upsampled grid's points and 2 % more for the surface between them
+  cells.radius_all.assign(ncells, 0.0);
+  for (std::size_t s = 0; s < up.owner.size(); ++s) {
+    const int j = up.owner[s];
+    cells.radius_all[j] = std::max(cells.radius_all[j], (up.y.row(Eigen::Index(s)).transpose() - cells.center_all[j]).norm());
+  }
+  for (double& r : cells.radius_all) r *= 1.02;
   if (d_.near_singular) cells.x_all = allgather_coeffs(x, d_.p, comm_);
   return cells;
 }
@@ -206,7 +214,8 @@ Density VelocitySolver::density(const Cells& cells, Layer layer, std::vector<sh:
 }
 
 std::vector<Points> VelocitySolver::layer_potential(const Cells& cells, const Density& density) const {
-  const detail::Context ctx{kernel_, d_, tp_, tq_, tnear_, tw_, singular_};
+  const detail::Context ctx{kernel_, d_, tp_, tq_, tnear_, tw_, singular_,
+                            d_.pair_cutoff && kernel_.spectral_smooth() ? kernel_.spectral_smooth()->cutoff() : 0.0};
   std::vector<Points> u(cells.on_p.size());
   for (const auto& t : terms_) t->prepare(ctx, cells, density);
   for (std::size_t i = 0; i < u.size(); ++i) {

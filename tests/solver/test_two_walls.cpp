@@ -195,9 +195,10 @@ TEST_CASE("A periodic box between two walls: the velocities are continuous as a 
 }
 
 namespace {
-// the velocities of a scene with the table's and with the spectral smooth wall part: the largest
-// difference relative to the largest velocity
-double spectral_against_table(const std::string& text, bool deform_all) {
+// the velocities of a scene with the table's and with the spectral smooth wall part (or with any
+// two [numerics] additions): the largest difference relative to the largest velocity
+double spectral_against_table(const std::string& text, bool deform_all, const std::string& first = "",
+                              const std::string& second = "wall_smooth = \"spectral\"\n") {
   auto velocities = [&](const std::string& extra) {
     std::string t = text;
     t.replace(t.find("[numerics]\n"), 11, "[numerics]\n" + extra);
@@ -208,7 +209,7 @@ double spectral_against_table(const std::string& text, bool deform_all) {
       if (deform_all || i == 1) x[i] = surface::shapes::smoothly_deformed(x[i], 0.05);
     return m.model->velocity(x);
   };
-  const auto a = velocities(""), b = velocities("wall_smooth = \"spectral\"\n");
+  const auto a = velocities(first), b = velocities(second);
   double d = 0, m = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
     for (int c = 0; c < 3; ++c) {
@@ -252,4 +253,27 @@ TEST_CASE("A periodic box between two walls: the spectral smooth part gives the 
     INFO(c.what << ": " << e);
     CHECK(e < 1e-6);
   }
+}
+
+TEST_CASE("A periodic box between two walls: the pair cutoff keeps the all-pairs velocities", "[solver][walls][slow]") {
+  // 16 loaded capsules at random on the mid-plane of W = 3 in the box 30 x 30 (1e-6): with the
+  // spectral smooth part, cells further apart than its cutoff (6.6 R here) reach each other through
+  // the field alone, so on the order-p grid instead of the upsampled one for the Stokeslet and
+  // Blake images; against every pair summed directly. What changes is that rule's error at such
+  // distances, falling with p (measured 1.9e-5, 1.5e-6, 7.8e-8 at p = 4, 6, 8).
+  auto change = [](int p) {
+    const std::string text =
+        "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [30.0, 30.0]\n"
+        "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\n"
+        "[placement]\ncount = 16\nseed = 3\n"
+        "[numerics]\np = " + std::to_string(p) + "\nkernel_tol = 1e-6\nwall_smooth = \"spectral\"\n";
+    return spectral_against_table(text, true, "pair_cutoff = false\n", "");
+  };
+  const double e4 = change(4), e6 = change(6), e8 = change(8);
+  INFO("largest velocity change by the cutoff, relative to the largest velocity, at p = 4, 6, 8: " << e4 << ", " << e6
+                                                                                                    << ", " << e8);
+  CHECK(e8 < 1e-6);
+  CHECK(e6 < e4 / 5);
+  CHECK(e8 < e6 / 5);
+  CHECK(e8 > 0.0);  // the cutoff took pairs out
 }

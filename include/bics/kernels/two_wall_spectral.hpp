@@ -51,6 +51,9 @@ class TwoWallSpectral {
   std::pair<double, double> zero_mode(double xt, double xs) const;
 
   double xi() const { return xi_; }
+  /// d: beyond it the screened part D^R of the Stokeslet and of its images is below the tolerance
+  /// (relative to D), so pairs of points further apart need only H
+  double cutoff() const { return d_; }
   double k_max() const { return k_max_; }
   double gap() const { return W_; }
   double box_y() const { return Ly_; }
@@ -58,7 +61,7 @@ class TwoWallSpectral {
   int modes() const { return int(modes_.size()); }
 
  private:
-  double W_, Ly_, Lz_, xi_, k_max_;
+  double W_, Ly_, Lz_, d_, xi_, k_max_;
   struct Wave {
     double ky, kz;
   };
@@ -94,6 +97,8 @@ class TwoWallSpectralSum {
   /// u_i -= sum_j D^F(x_i - y_j) q_j, the sources y at their images nearest the targets
   void subtract_near(const Points& x, const Points& y, const Points& q, Points& u) const;
   int nodes() const { return nx_; }
+  /// TwoWallSpectral's cutoff: beyond it a pair of points needs only the field
+  double cutoff() const;
   int grid_y() const { return mry_; }
   int grid_z() const { return mrz_; }
   double setup_seconds() const { return setup_seconds_; }

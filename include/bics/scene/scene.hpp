@@ -39,6 +39,7 @@ struct Numerics {
   double kernel_tol = 1e-6;      // two walls: accuracy of the tabulated kernel
   std::string kernel_cache;      // two walls: HDF5 file caching the table ("" = build every run)
   int wall_order = 12;           // two walls: order of the grid for the kernel's smooth part (default p)
+  bool pair_cutoff = true;  // spectral smooth part: pairs of cells beyond its cutoff through the field alone
   std::string wall_smooth = "table";  // periodic box between two walls: "table" or "spectral" (Ewald-type split; resolved from "auto")
   int precondition_every = 20;   // semi-implicit: steps between rebuilds of the per-cell preconditioner (0: none)
   double volume_correction = 0;  // > 0: a cell whose |dV/V0| exceeds it is shifted back to V0 along its normal
@@ -95,8 +96,8 @@ std::string describe(const Scene& s);
 /// A checkpoint stores it; `bics run --resume` refuses any difference from the scene, and
 /// `--from` any difference in the domain and the cells' parameters (their centers and axes aside)
 /// unless allowed. Keys that may change on resume are not in it: numerics.t_end, numerics.dt,
-/// numerics.volume_correction, numerics.kernel_cache, numerics.wall_smooth (two evaluators of the
-/// same kernel to its tolerance) and the whole [output] table.
+/// numerics.volume_correction, numerics.kernel_cache, numerics.wall_smooth and numerics.pair_cutoff
+/// (evaluators of the same kernel to its tolerance) and the whole [output] table.
 std::vector<std::pair<std::string, std::string>> definition(const Scene& s);
 
 /// numerics.wall_smooth = "auto" in a periodic box between two walls: the spectral smooth part

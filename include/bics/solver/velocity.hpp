@@ -68,6 +68,8 @@ struct Discretization {
   int q_wall = 0;        // order of the grid for the smooth part of a wall kernel, sources and
                          // targets (0: p); docs/walls.md "The smooth part on a coarser grid"
   bool near_singular = true;  // interpolate along the normal for targets close to another body
+  bool pair_cutoff = true;    // with a spectral smooth wall part: the single layer of cells further
+                              // apart than its cutoff through the field alone (docs/walls.md)
   double gmres_rtol = 1e-10;
   int gmres_max_it = 200;
 };
