@@ -51,6 +51,7 @@ add_library(bics_core
   src/util/petsc_env.cpp
   src/util/log.cpp
   src/util/mpi.cpp
+  src/util/hdf5.cpp
   src/sh/legendre.cpp
   src/sh/grid.cpp
   src/sh/coeffs.cpp

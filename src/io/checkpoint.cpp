@@ -8,9 +8,11 @@
 #include <cstdlib>
 #include <sstream>
 #include <filesystem>
+#include <optional>
 
 #include "bics/solver/simulation.hpp"
 #include "bics/util/error.hpp"
+#include "bics/util/hdf5.hpp"
 #include "bics/util/mpi.hpp"
 
 namespace bics::io {
@@ -33,41 +35,17 @@ struct Checksum {
 };
 
 void write_doubles(hid_t file, const char* name, const std::vector<double>& v, Checksum& sum) {
-  const hsize_t n = v.size();
-  const hid_t space = H5Screate_simple(1, &n, nullptr);
-  const hid_t ds = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const bool ok = ds >= 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0;
-  if (ds >= 0) H5Dclose(ds);
-  H5Sclose(space);
-  if (!ok) throw Error(std::string("cannot write the checkpoint dataset ") + name + "; is the disk full?");
+  if (!util::h5::write_doubles(file, name, v.data(), v.size()))
+    throw Error(std::string("cannot write the checkpoint dataset ") + name + "; is the disk full?");
   sum.add(v);
 }
 void write_string_attr(hid_t obj, const char* name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.size() + 1);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  const bool ok = a >= 0 && H5Awrite(a, type, value.c_str()) >= 0;
-  if (a >= 0) H5Aclose(a);
-  H5Sclose(space);
-  H5Tclose(type);
-  if (!ok) throw Error(std::string("cannot write the checkpoint attribute ") + name);
+  if (!util::h5::write_attr(obj, name, value)) throw Error(std::string("cannot write the checkpoint attribute ") + name);
 }
 bool read_string_attr(hid_t obj, const char* name, std::string& out) {
-  if (H5Aexists(obj, name) <= 0) return false;
-  const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
-  if (a < 0) return false;
-  const hid_t type = H5Aget_type(a);
-  const std::size_t n = H5Tget_size(type);
-  std::vector<char> buf(n + 2, '\0');
-  const hid_t mem = H5Tcopy(H5T_C_S1);
-  H5Tset_size(mem, n + 1);  // room for the terminator also when the file's string is null-padded
-  const bool ok = H5Aread(a, mem, buf.data()) >= 0;
-  H5Tclose(mem);
-  H5Tclose(type);
-  H5Aclose(a);
-  out.assign(buf.data());
-  return ok;
+  const std::optional<std::string> v = util::h5::read_string_attr(obj, name);
+  if (v) out = *v;
+  return bool(v);
 }
 
 struct Reader {
@@ -78,16 +56,10 @@ struct Reader {
     throw Error("the checkpoint " + path + " is damaged: " + what + "; continue from another checkpoint");
   }
   std::vector<double> doubles(const char* name, std::size_t expected = std::size_t(-1)) {
-    const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
-    if (ds < 0) damaged(std::string("it has no dataset ") + name);
-    const hid_t space = H5Dget_space(ds);
-    hsize_t n = 0;
-    const bool one_dim = H5Sget_simple_extent_ndims(space) == 1 && H5Sget_simple_extent_dims(space, &n, nullptr) == 1;
-    std::vector<double> v(one_dim ? n : 0);
-    const bool ok = one_dim && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0;
-    H5Sclose(space);
-    H5Dclose(ds);
-    if (!ok) damaged(std::string("its dataset ") + name + " cannot be read");
+    if (!util::h5::exists(f, name)) damaged(std::string("it has no dataset ") + name);
+    const std::optional<std::vector<double>> read = util::h5::read_doubles(f, name);
+    if (!read) damaged(std::string("its dataset ") + name + " cannot be read");
+    const std::vector<double>& v = *read;
     if (expected != std::size_t(-1) && v.size() != expected)
       damaged(std::string("its dataset ") + name + " holds " + std::to_string(v.size()) + " values, not " + std::to_string(expected));
     sum.add(v);
@@ -104,7 +76,7 @@ std::string definition_text(const std::vector<std::pair<std::string, std::string
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   const std::string tmp = path + ".tmp";
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  util::h5::quiet_errors();
   const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw Error("cannot create the checkpoint file " + tmp + "; check that the output directory is writable");
   try {
@@ -138,7 +110,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  util::h5::quiet_errors();
   if (!std::filesystem::is_regular_file(path)) throw Error("no checkpoint file " + path);
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw Error("the checkpoint " + path + " is damaged: it is not an HDF5 file (truncated or overwritten); continue from another checkpoint");
@@ -169,7 +141,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     }
     c.initial_volumes = r.doubles("initial_volumes", std::size_t(n));
     c.initial_areas = r.doubles("initial_areas", std::size_t(n));
-    if (c.format >= 2 || H5Lexists(f, "wall_seconds", H5P_DEFAULT) > 0) {
+    if (c.format >= 2 || util::h5::exists(f, "wall_seconds")) {
       const std::vector<double> w = r.doubles("wall_seconds", 1);
       c.wall_seconds = w[0];
     }

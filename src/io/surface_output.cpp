@@ -10,6 +10,7 @@
 
 #include "bics/sh/transform.hpp"
 #include "bics/util/error.hpp"
+#include "bics/util/hdf5.hpp"
 
 namespace bics::io {
 
@@ -17,41 +18,17 @@ namespace fs = std::filesystem;
 
 namespace {
 void set_attr(hid_t obj, const char* name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.size() + 1);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, type, value.c_str());
-  H5Aclose(a);
-  H5Sclose(space);
-  H5Tclose(type);
+  if (!util::h5::write_attr(obj, name, value)) throw Error(std::string("cannot write the attribute ") + name + " to run.h5");
 }
 void set_attr(hid_t obj, const char* name, double value) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(obj, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
-  H5Aclose(a);
-  H5Sclose(space);
+  if (!util::h5::write_attr(obj, name, value)) throw Error(std::string("cannot write the attribute ") + name + " to run.h5");
 }
-double get_attr(hid_t obj, const char* name) {
-  double v = NAN;
-  const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
-  if (a >= 0) {
-    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
-    H5Aclose(a);
-  }
-  return v;
+double get_attr(hid_t obj, const char* name) { return util::h5::read_double_attr(obj, name).value_or(NAN); }
+void write_array(hid_t loc, const char* name, const std::vector<double>& v, hsize_t rows, hsize_t cols) {
+  if (!util::h5::write_doubles(loc, name, v.data(), rows, cols)) throw Error(std::string("cannot write ") + name + " to run.h5");
 }
-template <class T>
-void write_array(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, const std::vector<T>& v, hsize_t rows,
-                 hsize_t cols) {
-  const hsize_t dims[2] = {rows, cols};
-  const hid_t space = H5Screate_simple(2, dims, nullptr);
-  const hid_t ds = H5Dcreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const bool ok = ds >= 0 && H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0;
-  if (ds >= 0) H5Dclose(ds);
-  H5Sclose(space);
-  if (!ok) throw Error(std::string("cannot write ") + name + " to run.h5");
+void write_array(hid_t loc, const char* name, const std::vector<int>& v, hsize_t rows, hsize_t cols) {
+  if (!util::h5::write_ints(loc, name, v.data(), rows, cols)) throw Error(std::string("cannot write ") + name + " to run.h5");
 }
 struct Listing {
   std::vector<std::pair<std::string, double>> frames;
@@ -75,7 +52,7 @@ SurfaceWriter::SurfaceWriter(const std::string& dir, int p, double resume_time, 
   npts_ = nlat * nlon + 2;
   nquads_ = (nlat + 1) * nlon;
   const fs::path h5 = fs::path(dir) / "run.h5";
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  util::h5::quiet_errors();
   if (resume_time >= 0 && fs::exists(h5)) {
     // changed on a copy renamed into place, as every change of run.h5 (a run killed while HDF5
     // writes would leave a file it cannot open)
@@ -117,7 +94,7 @@ SurfaceWriter::SurfaceWriter(const std::string& dir, int p, double resume_time, 
   const fs::path tmp = fs::path(dir) / "run.h5.tmp";
   const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw Error("cannot create " + h5.string() + "; check that the output directory is writable");
-  write_array(f, "topology", H5T_STD_I32LE, H5T_NATIVE_INT, quads, hsize_t(nquads_), 4);
+  write_array(f, "topology", quads, hsize_t(nquads_), 4);
   set_attr(f, "length_unit", length_unit);
   set_attr(f, "time_unit", time_unit);
   set_attr(f, "p", double(p));
@@ -158,7 +135,7 @@ void SurfaceWriter::write(double solver_time, int step, const std::vector<sh::Sh
       if (!std::isfinite(v)) throw Error("a cell surface holds a non-finite coordinate at t = " + std::to_string(time));
       v *= length_scale_;
     }
-    write_array(g, ("cell_" + std::to_string(c + 1)).c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, pts, hsize_t(npts_), 3);
+    write_array(g, ("cell_" + std::to_string(c + 1)).c_str(), pts, hsize_t(npts_), 3);
   }
   H5Gclose(g);
   if (H5Fclose(f) < 0) throw Error("cannot write " + tmp.string() + "; is the disk full?");

@@ -10,6 +10,7 @@
 #include "bics/kernels/two_wall.hpp"
 #include "bics/sh/grid.hpp"
 #include "bics/util/error.hpp"
+#include "bics/util/hdf5.hpp"
 #include "bics/util/log.hpp"
 #include "lagrange.hpp"
 #include "liron_mochon.hpp"
@@ -389,34 +390,21 @@ WallScalars TwoWallTable::smooth(double rho, double xt, double xs, bool derivati
 
 bool TwoWallTable::read_cache(const std::string& file) {
   if (!std::filesystem::exists(file)) return false;
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  util::h5::quiet_errors();
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) return false;
   bool ok = false;
-  const hid_t hd = H5Dopen2(f, "header", H5P_DEFAULT), dd = H5Dopen2(f, "remainder", H5P_DEFAULT);
-  if (hd >= 0 && dd >= 0) {
-    double h[9] = {0};
-    const hid_t sp = H5Dget_space(hd);
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(sp, &n, nullptr);
-    H5Sclose(sp);
-    if (n == 9 && H5Dread(hd, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, h) >= 0 && h[0] == kFormat &&
-        h[1] == W_ && h[2] == tol_ && h[3] == nr_ && h[4] == nt_ && h[5] == ns_ && h[6] == hr_ && h[7] == rho_far_ && h[8] == sten_) {
-      const std::size_t nn = std::size_t(nt_) * ns_ * 7 * nr_near_, nf = std::size_t(nt_) * ns_ * 7 * (nr_ - r0_far_);
-      std::vector<double> d(nn + nf);
-      const hid_t ds = H5Dget_space(dd);
-      hsize_t m = 0;
-      H5Sget_simple_extent_dims(ds, &m, nullptr);
-      H5Sclose(ds);
-      if (m == d.size() && H5Dread(dd, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.data()) >= 0) {
-        data_.assign(d.begin(), d.begin() + nn);
-        far_.assign(d.begin() + nn, d.end());
-        ok = true;
-      }
+  const auto h = util::h5::read_doubles(f, "header");
+  if (h && h->size() == 9 && (*h)[0] == kFormat && (*h)[1] == W_ && (*h)[2] == tol_ && (*h)[3] == nr_ && (*h)[4] == nt_ &&
+      (*h)[5] == ns_ && (*h)[6] == hr_ && (*h)[7] == rho_far_ && (*h)[8] == sten_) {
+    const std::size_t nn = std::size_t(nt_) * ns_ * 7 * nr_near_, nf = std::size_t(nt_) * ns_ * 7 * (nr_ - r0_far_);
+    const auto d = util::h5::read_doubles(f, "remainder");
+    if (d && d->size() == nn + nf) {
+      data_.assign(d->begin(), d->begin() + std::ptrdiff_t(nn));
+      far_.assign(d->begin() + std::ptrdiff_t(nn), d->end());
+      ok = true;
     }
   }
-  if (hd >= 0) H5Dclose(hd);
-  if (dd >= 0) H5Dclose(dd);
   H5Fclose(f);
   return ok;
 }
@@ -427,20 +415,15 @@ void TwoWallTable::write_cache(const std::string& file) const {
   const std::string tmp = file + ".tmp";
   const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw Error("cannot create the two-wall table cache " + tmp + "; check that its folder is writable");
-  auto put = [&](const char* name, const double* v, hsize_t n) {
-    const hid_t sp = H5Screate_simple(1, &n, nullptr);
-    const hid_t ds = H5Dcreate2(f, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    const bool ok = ds >= 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0;
-    if (ds >= 0) H5Dclose(ds);
-    H5Sclose(sp);
-    if (!ok) throw Error("cannot write the two-wall table cache " + tmp);
-  };
   const double h[9] = {kFormat, W_, tol_, double(nr_), double(nt_), double(ns_), hr_, rho_far_, double(sten_)};
-  put("header", h, 9);
   std::vector<double> both(data_);
   both.insert(both.end(), far_.begin(), far_.end());
-  put("remainder", both.data(), both.size());
+  const bool ok = util::h5::write_doubles(f, "header", h, 9) && util::h5::write_doubles(f, "remainder", both.data(), both.size());
   H5Fclose(f);
+  if (!ok) {
+    std::filesystem::remove(tmp);
+    throw Error("cannot write the two-wall table cache " + tmp);
+  }
   std::filesystem::rename(tmp, file);
 }
 
