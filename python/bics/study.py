@@ -23,6 +23,9 @@ seconds. Writes DIR/study.csv (columns case,quantity,param,value,error,seconds; 
 estimates in DIR/study-orders.csv) and DIR/study.png (the error against the cost). Every scene is
 checked (`bics check`) before anything runs; runs already finished in DIR with the same scene are
 reused, unfinished ones continued (--resume), so an interrupted study goes on where it stopped.
+A run that fails (one that goes unstable, say) is reported with its reason, its rows nan, and
+the ladder goes on; DIR/<case>/failed.txt keeps the reason, so that a rerun reports it again
+without running (remove the file to try again).
 """
 import argparse
 import concurrent.futures
@@ -175,24 +178,33 @@ def observe(cols, obs, where):
 # --- runs ---------------------------------------------------------------------------------------
 
 def run_case(bics, case_dir, text, ranks):
-    """Runs (or reuses, or continues) one case; returns (diagnostics columns, wall seconds)."""
+    """Runs (or reuses, or continues) one case; returns (diagnostics columns, wall seconds, None), or
+    (None, nan, the reason) for a run that failed (one that went unstable, say): the ladder goes on."""
     scene = os.path.join(case_dir, "scene.toml")
     out = os.path.join(case_dir, "run")
     summary = os.path.join(out, "summary.json")
+    failed = os.path.join(case_dir, "failed.txt")
+    if os.path.exists(failed):
+        with open(failed) as f:
+            return None, float("nan"), f.read().strip()
     if not os.path.exists(summary):
         cmd = ([ "mpirun", "-n", str(ranks), "--oversubscribe"] if ranks > 1 else []) + [bics, "run", scene, "-o", out]
         if os.path.isdir(out):
             cmd.append("--resume")
         r = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
         if r.returncode != 0:
-            raise StudyError(f"bics run {scene} failed (exit {r.returncode}):\n{r.stderr.strip()[-2000:]}")
+            errors = [line for line in r.stderr.splitlines() if "error:" in line]
+            why = errors[-1].split("error:", 1)[1].strip() if errors else f"exit {r.returncode}"
+            with open(failed, "w") as f:
+                f.write(why + "\n")
+            return None, float("nan"), why
     with open(summary) as f:
         seconds = float(json.load(f)["wall_seconds"])
     try:
         cols = read_columns(os.path.join(out, "diagnostics.csv"), required=("t",))
     except FormatError as e:
         raise StudyError(str(e)) from None
-    return cols, seconds
+    return cols, seconds, None
 
 
 def orders(params, values, key):
@@ -286,7 +298,10 @@ def study(a):
         for fut in concurrent.futures.as_completed(futures):
             key, v, name = futures[fut]
             results[name] = fut.result()
-            print(f"bics study: {name} done ({results[name][1]:.0f} s; {time.time() - t0:.0f} s so far)", file=sys.stderr)
+            if results[name][2]:
+                print(f"bics study: {name} failed: {results[name][2]}", file=sys.stderr)
+            else:
+                print(f"bics study: {name} done ({results[name][1]:.0f} s; {time.time() - t0:.0f} s so far)", file=sys.stderr)
     # the table
     rows, order_rows = [], []
     case_name = os.path.splitext(os.path.basename(a.scene))[0]
@@ -294,7 +309,8 @@ def study(a):
         names = [c[2] for c in cases if c[0] == key]
         for obs in observables:
             label = _label(obs)
-            values = [observe(results[n][0], obs, os.path.join(out, n)) for n in names]
+            values = [observe(results[n][0], obs, os.path.join(out, n)) if results[n][0] is not None else float("nan")
+                      for n in names]
             for n, v, val in zip(names, vals, values):
                 rows.append((case_name, label, n, val, val - values[-1], results[n][1]))
             if all(isinstance(v, (int, float)) for v in vals):
@@ -315,6 +331,9 @@ def study(a):
         print(f"{r[1]}: observed order {r[3]:.2f} over {r[2]}, Richardson estimate {r[4]:.10g}")
     _figure(rows, os.path.join(out, "study.png"))
     print(f"wrote {os.path.join(out, 'study.csv')}, study-orders.csv and study.png")
+    failed = [(n, r[2]) for n, r in results.items() if r[2]]
+    for n, why in failed:
+        print(f"{n} failed (its rows are nan): {why}")
 
 
 def _figure(rows, path):

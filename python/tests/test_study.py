@@ -109,3 +109,19 @@ def test_limit_observable_on_a_manufactured_relaxation():
     short = {"t": t[:500], "dZ": cols["dZ"][:500]}
     with pytest.raises(StudyError, match="must cover 3 x 20 time units"):
         observe(short, obs, "case")
+
+
+def test_a_failed_run_is_reported_and_the_ladder_goes_on(bics_binary, scene, tmp_path):
+    # at Ca = 0.002 the membrane is so stiff that Heun at dt = 0.04 goes unstable within two steps
+    out = tmp_path / "s"
+    args = ["--vary", "cell.Ca=0.002,0.2,0.1", "--observe", "cell1_D@t=0.4", "-o", str(out)]
+    r = study(bics_binary, str(scene), *args)
+    assert r.returncode == 0, r.stderr
+    assert "cell.Ca=0.002 failed" in r.stdout and "went unstable" in r.stdout
+    rows = {x["param"]: x for x in read_csv(out / "study.csv")}
+    assert rows["cell.Ca=0.002"]["value"] == "nan"
+    assert float(rows["cell.Ca=0.2"]["value"]) > 0 and float(rows["cell.Ca=0.1"]["error"]) == 0.0
+    assert (out / "cell.Ca=0.002" / "failed.txt").exists()
+    # run again: the failure is reported from its file, nothing runs again
+    r = study(bics_binary, str(scene), *args)
+    assert r.returncode == 0 and "cell.Ca=0.002 failed" in r.stdout
