@@ -7,7 +7,9 @@
 namespace bics::app {
 
 int accuracy(const Args& args) {
-  require(!args.empty(), "bics accuracy needs a study name: bics accuracy surface|membrane|quadrature|capsule|green|drag|wall-grid|wall-spectral [--csv]");
+  require(!args.empty(),
+          "bics accuracy needs a study name: bics accuracy "
+          "surface|membrane|quadrature|capsule|green|drag|wall-grid|wall-spectral [--csv]");
   const std::string& study = args[0];
   const Args rest(args.begin() + 1, args.end());
   if (study == "surface") return accuracy_surface(rest);
@@ -18,7 +20,8 @@ int accuracy(const Args& args) {
   if (study == "drag") return accuracy_drag(rest);
   if (study == "wall-grid") return accuracy_wall_grid(rest);
   if (study == "wall-spectral") return accuracy_wall_spectral(rest);
-  throw Error("unknown accuracy study '" + study + "'; available: surface, membrane, quadrature, capsule, green, drag, wall-grid, wall-spectral");
+  throw Error("unknown accuracy study '" + study +
+              "'; available: surface, membrane, quadrature, capsule, green, drag, wall-grid, wall-spectral");
 }
 
 }  // namespace bics::app

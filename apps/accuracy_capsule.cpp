@@ -40,11 +40,13 @@ RunResult run_capsule(int p, double dt, solver::RkScheme scheme) {
   const int n = int(std::lround(T / dt));
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < n; ++s)
-    solver::rk_step(scheme, [&](double, const std::vector<sh::ShVector>& y) { return model.velocity(y); }, s * dt, dt, x);
+    solver::rk_step(
+        scheme, [&](double, const std::vector<sh::ShVector>& y) { return model.velocity(y); }, s * dt, dt, x);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n;
   sh::ShTransform tp(p);
   const surface::Surface s(tp, x[0]);
-  if (!std::isfinite(s.volume())) throw Error("capsule run went unstable (p = " + std::to_string(p) + ", dt = " + std::to_string(dt) + ")");
+  if (!std::isfinite(s.volume()))
+    throw Error("capsule run went unstable (p = " + std::to_string(p) + ", dt = " + std::to_string(dt) + ")");
   return {x[0], diagnostics::taylor_deformation(s).D, secs};
 }
 

@@ -14,8 +14,8 @@
 
 #include "bics/kernels/two_wall.hpp"
 #include "bics/util/error.hpp"
-#include "parse.hpp"
 #include "commands.hpp"
+#include "parse.hpp"
 #include "table.hpp"
 
 namespace bics::app {
@@ -40,13 +40,18 @@ int accuracy_green(const Args& args) {
         throw Error(args[i - 1] + " takes a number; " + usage);
       }
     };
-    if (args[i] == "--csv") csv = true;
-    else if (args[i] == "--pairs") pairs = int(value());
-    else if (args[i] == "--gap") W = value();
-    else if (args[i] == "--tolmin") tolmin = value();
+    if (args[i] == "--csv")
+      csv = true;
+    else if (args[i] == "--pairs")
+      pairs = int(value());
+    else if (args[i] == "--gap")
+      W = value();
+    else if (args[i] == "--tolmin")
+      tolmin = value();
     else if (args[i].rfind("-", 0) == 0 && args[i].rfind("--", 0) != 0) {
       i += petsc_option(args, i, "bics accuracy green") - 1;
-    } else throw Error("bics accuracy green: unknown argument '" + args[i] + "'; " + usage);
+    } else
+      throw Error("bics accuracy green: unknown argument '" + args[i] + "'; " + usage);
   }
   require(pairs >= 10 && pairs <= 100000, "--pairs must lie in [10, 100000]");
   require(W > 0, "--gap must be positive");
@@ -95,10 +100,10 @@ int accuracy_green(const Args& args) {
     return s;
   };
   const double ns_free = 1e9 * time_per([](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
-    const Eigen::Vector3d r = x - y;
-    const double d = r.norm();
-    return Eigen::Matrix3d(Eigen::Matrix3d::Identity() / d + r * r.transpose() / (d * d * d));
-  });
+                           const Eigen::Vector3d r = x - y;
+                           const double d = r.norm();
+                           return Eigen::Matrix3d(Eigen::Matrix3d::Identity() / d + r * r.transpose() / (d * d * d));
+                         });
   table.add({"free-space", "ns-per-tensor", 0, ns_free, 0.0, ns_free * 1e-9});
   table.add({"two-wall-exact", "ns-per-tensor", 0, exact_seconds * 1e9, 0.0, exact_seconds});
   for (double tol : {1e-4, 1e-6, 1e-8, 1e-10}) {

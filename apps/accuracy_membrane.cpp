@@ -30,9 +30,11 @@ struct LawCase {
 };
 
 double seconds_per_load(const Membrane& m, const sh::ShVector& x) {
-  return best_seconds([&] {
-    if (!std::isfinite(m.load(x)[0].l2_norm())) throw Error("membrane load produced NaN");
-  }, 3);
+  return best_seconds(
+      [&] {
+        if (!std::isfinite(m.load(x)[0].l2_norm())) throw Error("membrane load produced NaN");
+      },
+      3);
 }
 
 double max_norm(const sh::GridVector& f) { return (f[0].square() + f[1].square() + f[2].square()).sqrt().maxCoeff(); }

@@ -19,7 +19,9 @@ namespace bics::app {
 int accuracy_quadrature(const Args& args) {
   namespace shapes = surface::shapes;
   const StudyOptions opt = parse_study_options(args, "quadrature", 24, 8, 36);
-  auto g = [](const Eigen::Vector3d& x) { return Eigen::Vector3d(1.0 + 0.3 * x.y(), std::sin(x.x()), 0.5 * x.z() * x.z()); };
+  auto g = [](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(1.0 + 0.3 * x.y(), std::sin(x.x()), 0.5 * x.z() * x.z());
+  };
   const std::vector<std::pair<std::string, std::function<sh::ShVector(int)>>> cells = {
       {"ellipsoid", [](int p) { return shapes::ellipsoid(p, 1.0, 0.8, 0.6); }},
       {"rbc", [](int p) { return shapes::rbc_reference(p, 0.64); }}};
@@ -53,7 +55,8 @@ int accuracy_quadrature(const Args& args) {
               e = std::max(e, (sh::evaluate(u, t, ph) - sh::evaluate(ref, t, ph)).norm());
               scale = std::max(scale, sh::evaluate(ref, t, ph).norm());
             }
-          table.add({cell + (qf == 1 ? ":q=p" : ":q=2p"), dl ? "double-layer" : "single-layer", double(p), scale, e, secs});
+          table.add(
+              {cell + (qf == 1 ? ":q=p" : ":q=2p"), dl ? "double-layer" : "single-layer", double(p), scale, e, secs});
         }
       }
     }

@@ -62,12 +62,14 @@ int accuracy_surface(const Args& args) {
       {"ellipsoid", [&](int p) { return shapes::ellipsoid(p, ax[0], ax[1], ax[2]); }, true},
       {"ellipsoid-radial", [&](int p) { return shapes::ellipsoid_radial(p, ax[0], ax[1], ax[2]); }, true},
       {"rbc", [](int p) { return shapes::rbc_reference(p, 0.64); }, false},
-      {"rbc-deformed", [](int p) {
+      {"rbc-deformed",
+       [](int p) {
          return shapes::mapped(shapes::rbc_reference(p, 0.64), [](const Eigen::Vector3d& v) {
            return Eigen::Vector3d(v.x() + 0.1 * std::sin(2 * v.y()), v.y() + 0.1 * std::sin(2 * v.z()),
                                   v.z() + 0.1 * std::sin(2 * v.x()));
          });
-       }, false},
+       },
+       false},
   };
 
   const sh::ShTransform fine(pref);
@@ -85,8 +87,10 @@ int accuracy_surface(const Args& args) {
           const double t = fine.grid().theta(i), f = fine.grid().phi(k);
           Eigen::Vector3d u(std::sin(t) * std::cos(f), std::sin(t) * std::sin(f), std::cos(t));
           Eigen::Vector3d x;
-          if (c.name == "ellipsoid") x = ax.cwiseProduct(u);
-          else x = u / std::sqrt(u.cwiseQuotient(ax).squaredNorm());
+          if (c.name == "ellipsoid")
+            x = ax.cwiseProduct(u);
+          else
+            x = u / std::sqrt(u.cwiseQuotient(ax).squaredNorm());
           H_ref(i, k) = ellipsoid_H(ax, x);
         }
     } else {

@@ -34,15 +34,19 @@ int accuracy_wall_spectral(const Args& args) {
       require(i + 1 < args.size(), args[i] + " needs a value; " + usage);
       return args[++i];
     };
-    if (args[i] == "--csv") csv = true;
-    else if (args[i] == "--pairs") pairs = int(parse_number("--pairs", value()));
-    else if (args[i] == "--gap") W = parse_number("--gap", value());
+    if (args[i] == "--csv")
+      csv = true;
+    else if (args[i] == "--pairs")
+      pairs = int(parse_number("--pairs", value()));
+    else if (args[i] == "--gap")
+      W = parse_number("--gap", value());
     else if (args[i] == "--box") {
       const Eigen::Vector3d b = parse_point("--box", value() + ",0");
       Ly = b[0], Lz = b[1];
     } else if (args[i].rfind("-", 0) == 0 && args[i].rfind("--", 0) != 0) {
       i += petsc_option(args, i, "bics accuracy wall-spectral") - 1;
-    } else throw Error("bics accuracy wall-spectral: unknown argument '" + args[i] + "'; " + usage);
+    } else
+      throw Error("bics accuracy wall-spectral: unknown argument '" + args[i] + "'; " + usage);
   }
   require(pairs >= 4 && pairs <= 10000, "--pairs must lie in [4, 10000]");
   require(W >= 1 && W <= 20, "--gap must lie in [1, 20] (R)");
@@ -74,7 +78,8 @@ int accuracy_wall_spectral(const Args& args) {
     double err = 0.0;
     const auto t0 = std::chrono::steady_clock::now();
     for (int n = 0; n < pairs; ++n)
-      err = std::max(err, (sp.smooth_tensor(xs[n], ys[n]) - ref[n]).cwiseAbs().maxCoeff() / ref[n].cwiseAbs().maxCoeff());
+      err =
+          std::max(err, (sp.smooth_tensor(xs[n], ys[n]) - ref[n]).cwiseAbs().maxCoeff() / ref[n].cwiseAbs().maxCoeff());
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / pairs;
     table.add({"two-wall-spectral", "xi", tol, sp.xi(), err, s});
     table.add({"two-wall-spectral", "k-max", tol, sp.k_max(), err, s});

@@ -22,10 +22,14 @@ int check(const Args& args) {
     if (a == "-o" || a == "--output") {
       require(i + 1 < args.size(), "-o needs a directory; " + usage);
       out_dir = args[++i];
-    } else if (a.rfind("--", 0) == 0) throw Error("bics check: unknown option '" + a + "'; " + usage);
-    else if (a[0] == '-') i += petsc_option(args, i, "bics check") - 1;
-    else if (path.empty()) path = a;
-    else throw Error("bics check takes one scene (got '" + path + "' and '" + a + "'); " + usage);
+    } else if (a.rfind("--", 0) == 0)
+      throw Error("bics check: unknown option '" + a + "'; " + usage);
+    else if (a[0] == '-')
+      i += petsc_option(args, i, "bics check") - 1;
+    else if (path.empty())
+      path = a;
+    else
+      throw Error("bics check takes one scene (got '" + path + "' and '" + a + "'); " + usage);
   }
   require(!path.empty(), usage);
   const scene::Scene s = scene::load_scene(path);

@@ -37,17 +37,28 @@ int green(const Args& args) {
       require(i + 1 < args.size(), a + " needs a value; " + green_usage);
       return args[++i];
     };
-    if (a == "--walls") walls = value();
-    else if (a == "--wall") wall = parse_number(a, value());
-    else if (a == "--side") side = int(parse_number(a, value()));
-    else if (a == "--gap") gap = parse_number(a, value()), have_gap = true;
-    else if (a == "--source") source = parse_point(a, value()), have_source = true;
-    else if (a == "--target") target = parse_point(a, value()), have_target = true;
-    else if (a == "--regular") regular = true;
-    else if (a == "--stress") stress = true;
-    else if (a == "--exact") evaluator = "exact";
-    else if (a == "--fast") evaluator = "fast";
-    else if (a == "--tol") tol = parse_number(a, value());
+    if (a == "--walls")
+      walls = value();
+    else if (a == "--wall")
+      wall = parse_number(a, value());
+    else if (a == "--side")
+      side = int(parse_number(a, value()));
+    else if (a == "--gap")
+      gap = parse_number(a, value()), have_gap = true;
+    else if (a == "--source")
+      source = parse_point(a, value()), have_source = true;
+    else if (a == "--target")
+      target = parse_point(a, value()), have_target = true;
+    else if (a == "--regular")
+      regular = true;
+    else if (a == "--stress")
+      stress = true;
+    else if (a == "--exact")
+      evaluator = "exact";
+    else if (a == "--fast")
+      evaluator = "fast";
+    else if (a == "--tol")
+      tol = parse_number(a, value());
     else if (a == "--periodic") {
       const std::string v = value();
       const auto c = v.find(',');
@@ -55,9 +66,10 @@ int green(const Args& args) {
       box_y = parse_number(a, v.substr(0, c));
       box_z = parse_number(a, v.substr(c + 1));
       require(box_y > 0 && box_z > 0, "--periodic: the box lengths must be positive");
-    }
-    else if (a.size() > 1 && a[0] == '-' && a[1] != '-') i += petsc_option(args, i, "bics green") - 1;
-    else throw Error("bics green: unknown argument '" + a + "'; " + green_usage);
+    } else if (a.size() > 1 && a[0] == '-' && a[1] != '-')
+      i += petsc_option(args, i, "bics green") - 1;
+    else
+      throw Error("bics green: unknown argument '" + a + "'; " + green_usage);
   }
   require(!walls.empty(), std::string("bics green needs --walls none|one|two; ") + green_usage);
   require(have_source && have_target, std::string("bics green needs --source and --target; ") + green_usage);
@@ -86,7 +98,8 @@ int green(const Args& args) {
     require(std::abs(source[0]) < 0.5 * gap && std::abs(target[0]) < 0.5 * gap,
             "source and target must lie between the walls, |x| < W/2 = " + std::to_string(0.5 * gap));
     std::unique_ptr<kernels::TwoWallKernel> k;
-    if (evaluator == "exact") k = std::make_unique<kernels::TwoWallKernel>(gap);
+    if (evaluator == "exact")
+      k = std::make_unique<kernels::TwoWallKernel>(gap);
     else {
       kernels::TwoWallTable::Options o;
       o.tol = tol;

@@ -12,13 +12,13 @@
 // Every subcommand accepts PETSc options (-log_view, -help, ...) after its own arguments.
 #include <petscsys.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <csignal>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "bics/util/error.hpp"
@@ -60,8 +60,9 @@ const char* usage =
 // (-bics_ksp_monitor where nothing needed GMRES). Reported as an error once the command is done.
 bool report_unused_petsc_options(bool root) {
   // options read only in PetscFinalize, still to come, count as used
-  for (const char* n : {"-log_view", "-log_summary", "-log_all", "-log_trace", "-options_left", "-objects_dump", "-malloc_dump",
-                        "-malloc_view", "-memory_view", "-malloc_debug", "-log_view_memory", "-history", "-info", "-help"}) {
+  for (const char* n :
+       {"-log_view", "-log_summary", "-log_all", "-log_trace", "-options_left", "-objects_dump", "-malloc_dump",
+        "-malloc_view", "-memory_view", "-malloc_debug", "-log_view_memory", "-history", "-info", "-help"}) {
     PetscBool f = PETSC_FALSE;
     PetscOptionsHasName(nullptr, nullptr, n, &f);
   }
@@ -75,8 +76,11 @@ bool report_unused_petsc_options(bool root) {
     if (std::find(given.begin(), given.end(), name) == given.end()) continue;  // bics's own
     any = true;
     if (root)
-      std::fprintf(stderr, "bics: error: the PETSc option -%s was never used: misspelt, or for a solver this command did not need "
-                         "(the command itself completed)\n", names[i]);
+      std::fprintf(
+          stderr,
+          "bics: error: the PETSc option -%s was never used: misspelt, or for a solver this command did not need "
+          "(the command itself completed)\n",
+          names[i]);
   }
   PetscOptionsLeftRestore(nullptr, &n, &names, &values);
   return any;
@@ -102,8 +106,10 @@ int exec_python_tool(const std::string& tool, int argc, char** argv) {
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
   execv("/usr/bin/python3", args.data());
-  std::fprintf(stderr, "bics %s: error: cannot run /usr/bin/python3 (install python3, python3-numpy, python3-h5py and "
-                       "python3-matplotlib: bash scripts/setup.sh)\n", tool.c_str());
+  std::fprintf(stderr,
+               "bics %s: error: cannot run /usr/bin/python3 (install python3, python3-numpy, python3-h5py and "
+               "python3-matplotlib: bash scripts/setup.sh)\n",
+               tool.c_str());
   return 1;
 }
 

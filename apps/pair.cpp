@@ -38,10 +38,10 @@
 #include "bics/scene/build.hpp"
 #include "bics/surface/surface.hpp"
 #include "bics/util/error.hpp"
-#include "parse.hpp"
-#include "paths.hpp"
 #include "bics/util/mpi.hpp"
 #include "commands.hpp"
+#include "parse.hpp"
+#include "paths.hpp"
 
 namespace bics::app {
 
@@ -50,8 +50,10 @@ namespace fs = std::filesystem;
 namespace {
 const char* pair_usage =
     "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
-    "[--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q] [--integrator rk4|heun|semi-implicit|ros2] "
-    "[--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--rule fit|range|mean] [--accuracy A] [--fit-window L] "
+    "[--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q] [--integrator "
+    "rk4|heun|semi-implicit|ros2] "
+    "[--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--rule fit|range|mean] [--accuracy A] "
+    "[--fit-window L] "
     "[--window T] [--tol V] [--dx-rel X] [--box Ly,Lz|none] [--wall-smooth table|spectral] [--volume-correction E] "
     "[--max-steps N]";
 
@@ -88,7 +90,8 @@ Window window_stats(const std::vector<Point>& orbit, double t0, double t1) {
   int n = 0;
   for (const Point& q : orbit)
     if (q.t >= t0 - 1e-9 && q.t <= t1 + 1e-9) {
-      w.x_lo = std::min(w.x_lo, q.dX), w.x_hi = std::max(w.x_hi, q.dX), w.z_lo = std::min(w.z_lo, q.dZ), w.z_hi = std::max(w.z_hi, q.dZ);
+      w.x_lo = std::min(w.x_lo, q.dX), w.x_hi = std::max(w.x_hi, q.dX), w.z_lo = std::min(w.z_lo, q.dZ),
+      w.z_hi = std::max(w.z_hi, q.dZ);
       w.x_mean += q.dX, w.z_mean += q.dZ, ++n;
     }
   if (n > 0) w.x_mean /= n, w.z_mean /= n;
@@ -103,14 +106,14 @@ int pair(const Args& args) {
   double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, bending = -1.0, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
   double dx_rel = 0.05;
   std::string rule = "fit";
-  double accuracy = 0.01, fit_window = 20.0;  // --rule fit: the relative error bar asked for, the fits' window
+  double accuracy = 0.01, fit_window = 20.0;        // --rule fit: the relative error bar asked for, the fits' window
   bool range_options = false, fit_options = false;  // --window, --tol, --dx-rel given; --accuracy, --fit-window given
   bool unbounded = false;
   double gmres_rtol = 1e-10;
   bool ca_given = false, rtol_given = false;
-  double C = -1.0;  // Skalak's area dilation; < 0: the paper's 200
+  double C = -1.0;                                    // Skalak's area dilation; < 0: the paper's 200
   int p = 6, wall_order = 0, precondition_every = 0;  // 0: p; 0: the scene's default
-  long max_steps = -1;  // --max-steps: stop after that many steps, with the gap's state saved
+  long max_steps = -1;             // --max-steps: stop after that many steps, with the gap's state saved
   double volume_correction = 0.0;  // --volume-correction: the scene's volume_correction (0: none)
   std::vector<double> box;
   std::string wall_smooth;  // --wall-smooth; empty: spectral in boxes whose shorter side is 12 R or more
@@ -120,39 +123,68 @@ int pair(const Args& args) {
       require(i + 1 < args.size(), a + " needs a value; " + pair_usage);
       return args[++i];
     };
-    if (a == "-o") out_dir = value();
-    else if (a == "--gaps") gaps = parse_list(a, value());
-    else if (a == "--dz0") dz0 = parse_value(a, value());
-    else if (a == "--dx0") dx0 = parse_value(a, value());
-    else if (a == "--model") model = value();
-    else if (a == "--ca") Ca = parse_value(a, value()), ca_given = true;
-    else if (a == "--law") law = value();
-    else if (a == "--c") C = parse_value(a, value());
-    else if (a == "--precondition-every") precondition_every = int(parse_value(a, value()));
-    else if (a == "--bending") bending = parse_value(a, value());
-    else if (a == "--p") p = int(parse_value(a, value()));
-    else if (a == "--wall-order") wall_order = int(parse_value(a, value()));
-    else if (a == "--integrator") integrator = value();
-    else if (a == "--gmres-rtol") gmres_rtol = parse_value(a, value()), rtol_given = true;
-    else if (a == "--dt") dt = parse_value(a, value());
-    else if (a == "--t-max") t_max = parse_value(a, value());
-    else if (a == "--window") window = parse_value(a, value()), range_options = true;
-    else if (a == "--tol") tol = parse_value(a, value()), range_options = true;
-    else if (a == "--dx-rel") dx_rel = parse_value(a, value()), range_options = true;
-    else if (a == "--accuracy") accuracy = parse_value(a, value()), fit_options = true;
-    else if (a == "--fit-window") fit_window = parse_value(a, value()), fit_options = true;
-    else if (a == "--rule") rule = value();
+    if (a == "-o")
+      out_dir = value();
+    else if (a == "--gaps")
+      gaps = parse_list(a, value());
+    else if (a == "--dz0")
+      dz0 = parse_value(a, value());
+    else if (a == "--dx0")
+      dx0 = parse_value(a, value());
+    else if (a == "--model")
+      model = value();
+    else if (a == "--ca")
+      Ca = parse_value(a, value()), ca_given = true;
+    else if (a == "--law")
+      law = value();
+    else if (a == "--c")
+      C = parse_value(a, value());
+    else if (a == "--precondition-every")
+      precondition_every = int(parse_value(a, value()));
+    else if (a == "--bending")
+      bending = parse_value(a, value());
+    else if (a == "--p")
+      p = int(parse_value(a, value()));
+    else if (a == "--wall-order")
+      wall_order = int(parse_value(a, value()));
+    else if (a == "--integrator")
+      integrator = value();
+    else if (a == "--gmres-rtol")
+      gmres_rtol = parse_value(a, value()), rtol_given = true;
+    else if (a == "--dt")
+      dt = parse_value(a, value());
+    else if (a == "--t-max")
+      t_max = parse_value(a, value());
+    else if (a == "--window")
+      window = parse_value(a, value()), range_options = true;
+    else if (a == "--tol")
+      tol = parse_value(a, value()), range_options = true;
+    else if (a == "--dx-rel")
+      dx_rel = parse_value(a, value()), range_options = true;
+    else if (a == "--accuracy")
+      accuracy = parse_value(a, value()), fit_options = true;
+    else if (a == "--fit-window")
+      fit_window = parse_value(a, value()), fit_options = true;
+    else if (a == "--rule")
+      rule = value();
     else if (a == "--box") {
       const std::string& v = value();
-      if (v == "none") unbounded = true, box.clear();
-      else box = parse_list(a, v), unbounded = false;
-    }
-    else if (a == "--volume-correction") volume_correction = parse_value(a, value());
-    else if (a == "--wall-smooth") wall_smooth = value();
-    else if (a == "--max-steps") max_steps = long(parse_value(a, value()));
-    else if (a.rfind("--", 0) == 0 || a == "-h") throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
-    else if (a[0] == '-') i += petsc_option(args, i, "bics pair") - 1;
-    else throw Error("bics pair takes no positional arguments (got '" + a + "'); " + pair_usage);
+      if (v == "none")
+        unbounded = true, box.clear();
+      else
+        box = parse_list(a, v), unbounded = false;
+    } else if (a == "--volume-correction")
+      volume_correction = parse_value(a, value());
+    else if (a == "--wall-smooth")
+      wall_smooth = value();
+    else if (a == "--max-steps")
+      max_steps = long(parse_value(a, value()));
+    else if (a.rfind("--", 0) == 0 || a == "-h")
+      throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
+    else if (a[0] == '-')
+      i += petsc_option(args, i, "bics pair") - 1;
+    else
+      throw Error("bics pair takes no positional arguments (got '" + a + "'); " + pair_usage);
   }
   require(model == "capsule" || model == "rbc" || model == "rigid",
           "--model must be capsule, rbc or rigid (got '" + model + "')");
@@ -165,7 +197,8 @@ int pair(const Args& args) {
   require(precondition_every >= 0, "--precondition-every must be a positive number of steps");
   require(model != "rigid" || (!ca_given && bending < 0 && law == "neo-hookean" && C < 0),
           "--ca, --law, --c and --bending do not apply to rigid spheres; remove them");
-  require(!semi_implicit || model != "rigid", "rigid spheres have no membrane to step implicitly; use --integrator rk4 or heun");
+  require(!semi_implicit || model != "rigid",
+          "rigid spheres have no membrane to step implicitly; use --integrator rk4 or heun");
   require(law == "neo-hookean" || law == "skalak", "--law must be neo-hookean or skalak (got '" + law + "')");
   require(C < 0 || law == "skalak", "--c is Skalak's area dilation; add --law skalak or remove it");
   if (law == "skalak" && C < 0) C = 200.0;  // the paper's C = kappa_alpha/kappa_s
@@ -173,14 +206,18 @@ int pair(const Args& args) {
           "--wall-order must lie in [2, p] (p = " + std::to_string(p) + "); leave it out for p");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
   if (bending < 0) bending = model == "rbc" ? kRbcBending : 0.0;
-  for (double W : gaps) require(W >= 2.5 && W <= 100, "--gaps: each gap must lie in [2.5, 100] (R); a capsule spans 1.8R");
+  for (double W : gaps)
+    require(W >= 2.5 && W <= 100, "--gaps: each gap must lie in [2.5, 100] (R); a capsule spans 1.8R");
   require(dz0 > 0.5 && dz0 < 10, "--dz0 (the initial dZ in units of W) must lie in (0.5, 10)");
   require(std::abs(dx0) < 0.3, "--dx0 must lie in (-0.3, 0.3) (R)");
   require(rule == "fit" || rule == "range" || rule == "mean", "--rule must be fit, range or mean (got '" + rule + "')");
-  require(rule != "fit" || !range_options, "--window, --tol and --dx-rel belong to --rule range or mean; the default rule "
+  require(rule != "fit" || !range_options,
+          "--window, --tol and --dx-rel belong to --rule range or mean; the default rule "
           "(fit) takes --accuracy and --fit-window");
-  require(rule == "fit" || !fit_options, "--accuracy and --fit-window belong to --rule fit; remove them or drop --rule " + rule);
-  require(accuracy > 0 && accuracy < 0.5, "--accuracy (the relative error bar of dZ0 asked for) must lie in (0, 0.5), e.g. 0.01");
+  require(rule == "fit" || !fit_options,
+          "--accuracy and --fit-window belong to --rule fit; remove them or drop --rule " + rule);
+  require(accuracy > 0 && accuracy < 0.5,
+          "--accuracy (the relative error bar of dZ0 asked for) must lie in (0, 0.5), e.g. 0.01");
   require(fit_window >= 1, "--fit-window must be at least 1 strain unit");
   require(rule == "fit" || (window > 0 && t_max > 2 * window), "--t-max must exceed twice --window");
   require(dx_rel >= 0 && dx_rel < 1, "--dx-rel must lie in [0, 1) (0: dX only needs to stay within tol x window)");
@@ -188,14 +225,17 @@ int pair(const Args& args) {
   require(max_steps == -1 || max_steps > 0, "--max-steps must be a positive number of steps");
   require(volume_correction >= 0 && volume_correction <= 1e-2,
           "--volume-correction (the |dV/V0| above which a cell's volume is restored) must lie in [0, 1e-2]");
-  require(box.empty() || (box.size() == 2 && box[0] > 0 && box[1] > 0), "--box takes two positive lengths Ly,Lz, e.g. 18,36, or none");
+  require(box.empty() || (box.size() == 2 && box[0] > 0 && box[1] > 0),
+          "--box takes two positive lengths Ly,Lz, e.g. 18,36, or none");
   // the paper's periodic boxes: 18 R x 36 R for capsules (and the rigid control), 12 R x 27 R for RBCs
-  if (box.empty() && !unbounded) box = model == "rbc" ? std::vector<double>{12.0, 27.0} : std::vector<double>{18.0, 36.0};
+  if (box.empty() && !unbounded)
+    box = model == "rbc" ? std::vector<double>{12.0, 27.0} : std::vector<double>{18.0, 36.0};
   // the smooth wall part by its Ewald-type split where it pays: its setup grows as the box shrinks
   // (docs/walls.md); the table otherwise
   require(wall_smooth.empty() || wall_smooth == "table" || wall_smooth == "spectral",
           "--wall-smooth must be table or spectral (got '" + wall_smooth + "')");
-  require(wall_smooth != "spectral" || !box.empty(), "--wall-smooth spectral needs a periodic box; remove --box none or it");
+  require(wall_smooth != "spectral" || !box.empty(),
+          "--wall-smooth spectral needs a periodic box; remove --box none or it");
   if (wall_smooth.empty())
     wall_smooth = !box.empty() && scene::spectral_smooth_pays(box[0], box[1]) ? "spectral" : "table";
 
@@ -203,8 +243,10 @@ int pair(const Args& args) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   if (rule == "fit" && t_max < 3 * fit_window && rank == 0)
-    std::fprintf(stderr, "note: --t-max %g is shorter than the fit rule's first estimate (3 x --fit-window = %g strain "
-                 "units): every gap will be reported as not stationary\n", t_max, 3 * fit_window);
+    std::fprintf(stderr,
+                 "note: --t-max %g is shorter than the fit rule's first estimate (3 x --fit-window = %g strain "
+                 "units): every gap will be reported as not stationary\n",
+                 t_max, 3 * fit_window);
   const fs::path dir(out_dir);
   const fs::path table = dir / "pair.csv";
   // the scene of gap W, all but its t_end (--t-max may be raised when a study is continued)
@@ -220,8 +262,8 @@ int pair(const Args& args) {
         sc << "law = \"" << law << "\"\nCa = " << Ca << "\nbending = " << bending << "\n";
         if (law == "skalak") sc << "C = " << C << "\n";
       }
-      sc << "axis = " << (model == "rbc" ? "[1.0, 0.0, 0.0]" : "[0.0, 0.0, 1.0]") << "\ncenter = [" << sg * dx0 << ", 0.0, "
-         << sg * 0.5 * dz0 * W << "]\n";
+      sc << "axis = " << (model == "rbc" ? "[1.0, 0.0, 0.0]" : "[0.0, 0.0, 1.0]") << "\ncenter = [" << sg * dx0
+         << ", 0.0, " << sg * 0.5 * dz0 * W << "]\n";
     }
     // upsample: the scene's default (2, or 3 for a stiff Skalak membrane, whose loads alias at 2:
     // docs/membrane.md; a C = 200 capsule pair at upsample 2 went unstable after 127 strain units)
@@ -280,7 +322,8 @@ int pair(const Args& args) {
     std::string saved = fs::exists(scene_path(W)) ? slurp(scene_path(W)) : "";
     saved = saved.substr(0, saved.rfind("t_end = "));
     require(saved == scene_key(W),
-            out_dir + " holds the state of an unfinished W = " + tag(W).substr(1) + " run with other options (its scene: " + scene_path(W).string() +
+            out_dir + " holds the state of an unfinished W = " + tag(W).substr(1) +
+                " run with other options (its scene: " + scene_path(W).string() +
                 "); repeat the command that started it to continue it, write this one elsewhere with -o, or remove " +
                 state_path(W).string() + " to start that gap anew");
   }
@@ -348,7 +391,7 @@ int pair(const Args& args) {
     std::vector<std::string> kept;  // a continued gap's orbit rows up to its state, rewritten as they were
     double worst_volume = 0.0;      // the largest |dV/V0| of either cell so far
     long corrections = 0;           // volume corrections of this rank's cells in this run
-    double wall_before = 0.0;  // of the earlier runs of a continued gap
+    double wall_before = 0.0;       // of the earlier runs of a continued gap
     const bool continued = fs::exists(state_path(W));
     if (continued) {
       const io::Checkpoint c = io::read_checkpoint(state_path(W).string());
@@ -370,8 +413,7 @@ int pair(const Args& args) {
       require(!orbit.empty() && orbit.back().t > c.time - 0.1 - 1e-9,
               orbit_path(W).string() + " does not reach the saved state's t = " + std::to_string(c.time) + "; remove " +
                   state_path(W).string() + " to start that gap anew");
-      if (rank == 0)
-        std::fprintf(stderr, "W = %g R: continuing from %s at t = %g\n", W, state_path(W).c_str(), c.time);
+      if (rank == 0) std::fprintf(stderr, "W = %g R: continuing from %s at t = %g\n", W, state_path(W).c_str(), c.time);
     }
     // the orbit is written as it grows (a long gap can be watched, and what was done survives an
     // interruption); the table row follows when the gap is done
@@ -397,11 +439,14 @@ int pair(const Args& args) {
       const double dv = std::max(e[0], e[2]), da = std::max(e[1], e[3]);
       worst_volume = std::max(worst_volume, dv);
       if (rank == 0)
-        orbit_file << orbit.back().t << "," << orbit.back().dX << "," << orbit.back().dZ << "," << dv << "," << da << std::endl;
+        orbit_file << orbit.back().t << "," << orbit.back().dX << "," << orbit.back().dZ << "," << dv << "," << da
+                   << std::endl;
     };
     const auto t0 = std::chrono::steady_clock::now();
     const double t_start = sim.time();
-    auto wall_now = [&] { return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto wall_now = [&] {
+      return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     auto save_state = [&]() {
       io::Checkpoint c = io::snapshot(sim, p, comm, wall_now());
       c.definition = scene::definition(s);
@@ -409,9 +454,9 @@ int pair(const Args& args) {
     };
     if (!continued) record();
     bool stationary = false;
-    Window last_window;  // --rule mean reports its means
+    Window last_window;      // --rule mean reports its means
     double dz_error = -1.0;  // the reported dZ0's error bar (< 0: none yet)
-    double next = 0.1;  // the same sequence of output times as an uninterrupted run
+    double next = 0.1;       // the same sequence of output times as an uninterrupted run
     while (next < sim.time() + 1e-9) next += 0.1;
     while (sim.time() < t_max - 1e-9 && !stationary) {
       sim.step(next);
@@ -420,8 +465,8 @@ int pair(const Args& args) {
       auto stop = [&]() {
         save_state();
         if (rank == 0)
-          std::printf("stopped after %ld steps at W = %g R, t = %.6g; the same command continues from %s\n", steps_here, W,
-                      sim.time(), state_path(W).c_str());
+          std::printf("stopped after %ld steps at W = %g R, t = %.6g; the same command continues from %s\n", steps_here,
+                      W, sim.time(), state_path(W).c_str());
       };
       if (sim.time() < next - 1e-9) {
         if (stop_here) return stop(), 0;
@@ -471,8 +516,10 @@ int pair(const Args& args) {
         if (rule == "fit" && estimate.valid)
           std::snprintf(limit, sizeof limit, "  limit %.4f +- %.4f W (%.2f %%, asked %.2g %%)", estimate.value / W,
                         estimate.error / W, 100 * estimate.error / std::abs(estimate.value), 100 * accuracy);
-        std::fprintf(stderr, "W = %g R: t = %.10g  dZ = %.4f (%.4f W)  dX = %.4f  dZ rate %+.2e R per unit%s  elapsed %.0f s  "
-                     "left ~%.0f s at most\n", W, sim.time(), back.dZ, back.dZ / W, back.dX, rate, limit, el, left);
+        std::fprintf(stderr,
+                     "W = %g R: t = %.10g  dZ = %.4f (%.4f W)  dX = %.4f  dZ rate %+.2e R per unit%s  elapsed %.0f s  "
+                     "left ~%.0f s at most\n",
+                     W, sim.time(), back.dZ, back.dZ / W, back.dX, rate, limit, el, left);
       }
       if (stop_here && !stationary) return stop(), 0;
     }
@@ -490,8 +537,11 @@ int pair(const Args& args) {
       }
       std::ofstream t(table, std::ios::app);
       t.precision(8);
-      t << W << "," << f.dZ << "," << f.dZ / W << "," << f.dX << "," << (f.dX > 0 ? 1 : f.dX < 0 ? -1 : 0) << "," << f.t << ","
-        << wall << "," << (stationary ? "yes" : "no") << ",";
+      t << W << "," << f.dZ << "," << f.dZ / W << "," << f.dX << ","
+        << (f.dX > 0   ? 1
+            : f.dX < 0 ? -1
+                       : 0)
+        << "," << f.t << "," << wall << "," << (stationary ? "yes" : "no") << ",";
       if (dz_error >= 0) t << dz_error;
       t << "\n";
       char means[128] = "";
@@ -502,8 +552,11 @@ int pair(const Args& args) {
       if (volume_correction > 0) std::snprintf(corrected, sizeof corrected, " (%ld corrections)", corrections_all);
       char bar[96] = "";
       if (dz_error >= 0) std::snprintf(bar, sizeof bar, " +- %.5f W", dz_error / W);
-      std::printf("W = %g R: dZ0 = %.5f R = %.5f W%s, dX0 = %+.5f R after %.4g strain units (%s), %.0f s%s; volume error up to %.1e%s\n",
-                  W, f.dZ, f.dZ / W, bar, f.dX, f.t, stationary ? "stationary" : "NOT stationary", wall, means, worst_volume, corrected);
+      std::printf(
+          "W = %g R: dZ0 = %.5f R = %.5f W%s, dX0 = %+.5f R after %.4g strain units (%s), %.0f s%s; volume error up to "
+          "%.1e%s\n",
+          W, f.dZ, f.dZ / W, bar, f.dX, f.t, stationary ? "stationary" : "NOT stationary", wall, means, worst_volume,
+          corrected);
     }
   }
   return 0;

@@ -30,9 +30,23 @@ inline double parse_number(const std::string& key, const std::string& v) {
 
 /// The PETSc option families bics passes on (single dash, after a command's own options).
 inline const std::vector<std::string>& petsc_option_families() {
-  static const std::vector<std::string> f = {"-log_",  "-help",   "-bics_", "-ksp_",     "-pc_",     "-options_", "-malloc",
-                                             "-info",  "-on_error_", "-fp_trap", "-no_signal_handler", "-memory_view",
-                                             "-objects_dump", "-history", "-start_in_debugger", "-debugger", "-mpi_"};
+  static const std::vector<std::string> f = {"-log_",
+                                             "-help",
+                                             "-bics_",
+                                             "-ksp_",
+                                             "-pc_",
+                                             "-options_",
+                                             "-malloc",
+                                             "-info",
+                                             "-on_error_",
+                                             "-fp_trap",
+                                             "-no_signal_handler",
+                                             "-memory_view",
+                                             "-objects_dump",
+                                             "-history",
+                                             "-start_in_debugger",
+                                             "-debugger",
+                                             "-mpi_"};
   return f;
 }
 
@@ -53,7 +67,8 @@ inline std::size_t petsc_option(const std::vector<std::string>& args, std::size_
   for (const auto& f : petsc_option_families()) known = known || a.rfind(f, 0) == 0;
   if (!known)
     throw Error(command + ": unknown option '" + a + "'; its own options are listed by `" + command +
-                " --help`, and PETSc's (single dash) must begin with -log_, -bics_ksp_, -ksp_, -pc_, -options_, -malloc, -info or -help");
+                " --help`, and PETSc's (single dash) must begin with -log_, -bics_ksp_, -ksp_, -pc_, -options_, "
+                "-malloc, -info or -help");
   petsc_options_given().push_back(a);
   return i + 1 < args.size() && !args[i + 1].empty() && args[i + 1][0] != '-' ? 2 : 1;
 }

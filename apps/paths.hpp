@@ -39,7 +39,8 @@ inline void check_output_directory(const std::string& dir, const std::string& fl
     throw Error(flag + " " + dir + ": this is a file, not a directory; name a directory for the output");
   const fs::path a = detail::existing_ancestor(dir);
   if (!fs::is_directory(a))
-    throw Error(flag + " " + dir + ": " + a.string() + " is a file, so the directory cannot be made there; name another directory");
+    throw Error(flag + " " + dir + ": " + a.string() +
+                " is a file, so the directory cannot be made there; name another directory");
   if (!detail::can_create_in(a))
     throw Error(flag + " " + dir + ": cannot create files in " + a.string() +
                 " (no permission, or a read-only file system); name a writable directory with " + flag);
@@ -52,14 +53,17 @@ inline void check_cache_file(const std::string& path) {
   const std::string what = "numerics.kernel_cache = \"" + path + "\": ";
   if (fs::exists(path)) {
     require(fs::is_regular_file(path), what + "this is not a file; name an HDF5 file (it is made on the first run)");
-    require(access(path.c_str(), R_OK) == 0, what + "the file cannot be read; fix its permissions or name another file");
+    require(access(path.c_str(), R_OK) == 0,
+            what + "the file cannot be read; fix its permissions or name another file");
     return;
   }
   const fs::path parent = fs::absolute(path).parent_path();
   const fs::path a = detail::existing_ancestor(parent);
-  require(fs::is_directory(a), what + a.string() + " is a file, so the cache cannot be made below it; name another path");
-  require(detail::can_create_in(a), what + "cannot create files in " + a.string() +
-                                        " (no permission, or a read-only file system); name a writable path or leave the key out");
+  require(fs::is_directory(a),
+          what + a.string() + " is a file, so the cache cannot be made below it; name another path");
+  require(detail::can_create_in(a),
+          what + "cannot create files in " + a.string() +
+              " (no permission, or a read-only file system); name a writable path or leave the key out");
 }
 
 }  // namespace bics::app

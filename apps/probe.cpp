@@ -29,7 +29,8 @@ namespace bics::app {
 
 namespace {
 const char* probe_usage =
-    "usage: bics probe SCENE [--state FILE] --at x,y,z [--at x,y,z ...] [--line x,y,z:x,y,z:N] [--radius R] [--cells I,J,...] [-o FILE]\n"
+    "usage: bics probe SCENE [--state FILE] --at x,y,z [--at x,y,z ...] [--line x,y,z:x,y,z:N] [--radius R] [--cells "
+    "I,J,...] [-o FILE]\n"
     "       bics probe SCENE [--state FILE] --cell-velocities [--cells I,J,...|none] [-o FILE]";
 
 std::string point_str(const Eigen::Vector3d& p) {
@@ -63,9 +64,11 @@ void write_csv(const std::string& csv, const std::string& file) {
 std::vector<Eigen::Vector3d> parse_line(const std::string& v) {
   const std::size_t a = v.find(':'), b = a == std::string::npos ? a : v.find(':', a + 1);
   require(b != std::string::npos, "--line takes x,y,z:x,y,z:N such as 0,0,4:0,0,6:21 (got '" + v + "')");
-  const Eigen::Vector3d p0 = parse_point("--line", v.substr(0, a)), p1 = parse_point("--line", v.substr(a + 1, b - a - 1));
+  const Eigen::Vector3d p0 = parse_point("--line", v.substr(0, a)),
+                        p1 = parse_point("--line", v.substr(a + 1, b - a - 1));
   const double n = parse_number("--line", v.substr(b + 1));
-  require(n >= 2 && n == std::floor(n) && n <= 100000, "--line: the number of points must be a whole number from 2 on (got '" + v.substr(b + 1) + "')");
+  require(n >= 2 && n == std::floor(n) && n <= 100000,
+          "--line: the number of points must be a whole number from 2 on (got '" + v.substr(b + 1) + "')");
   std::vector<Eigen::Vector3d> out;
   for (int k = 0; k < int(n); ++k) out.push_back(p0 + (p1 - p0) * (k / (n - 1)));
   return out;
@@ -84,14 +87,19 @@ int probe(const Args& args) {
       require(i + 1 < args.size(), a + " needs a value; " + probe_usage);
       return args[++i];
     };
-    if (a == "--state") state = value();
-    else if (a == "--at") centers.push_back(parse_point(a, value()));
+    if (a == "--state")
+      state = value();
+    else if (a == "--at")
+      centers.push_back(parse_point(a, value()));
     else if (a == "--line") {
       const auto l = parse_line(value());
       centers.insert(centers.end(), l.begin(), l.end());
-    } else if (a == "--radius") radius = parse_number(a, value()), radius_given = true;
-    else if (a == "--cell-velocities") cell_velocities = true;
-    else if (a == "--cells" && i + 1 < args.size() && args[i + 1] == "none") no_loads = true, ++i;
+    } else if (a == "--radius")
+      radius = parse_number(a, value()), radius_given = true;
+    else if (a == "--cell-velocities")
+      cell_velocities = true;
+    else if (a == "--cells" && i + 1 < args.size() && args[i + 1] == "none")
+      no_loads = true, ++i;
     else if (a == "--cells") {
       std::stringstream ss(value());
       std::string item;
@@ -101,19 +109,27 @@ int probe(const Args& args) {
         keep.push_back(int(k));
       }
       require(!keep.empty(), "--cells needs at least one cell number");
-    }
-    else if (a == "-o") out_file = value();
-    else if (a.rfind("--", 0) == 0) throw Error("bics probe: unknown option '" + a + "'; " + probe_usage);
-    else if (a[0] == '-') i += petsc_option(args, i, "bics probe") - 1;
-    else if (scene_path.empty()) scene_path = a;
-    else throw Error("bics probe takes one scene (got '" + scene_path + "' and '" + a + "'); " + probe_usage);
+    } else if (a == "-o")
+      out_file = value();
+    else if (a.rfind("--", 0) == 0)
+      throw Error("bics probe: unknown option '" + a + "'; " + probe_usage);
+    else if (a[0] == '-')
+      i += petsc_option(args, i, "bics probe") - 1;
+    else if (scene_path.empty())
+      scene_path = a;
+    else
+      throw Error("bics probe takes one scene (got '" + scene_path + "' and '" + a + "'); " + probe_usage);
   }
   require(!scene_path.empty(), probe_usage);
   if (cell_velocities)
-    require(centers.empty() && !radius_given, "bics probe: --cell-velocities gives the cells' velocities, not the flow at points; leave out --at, --line and --radius");
+    require(centers.empty() && !radius_given,
+            "bics probe: --cell-velocities gives the cells' velocities, not the flow at points; leave out --at, --line "
+            "and --radius");
   else {
     require(!centers.empty(), "bics probe: no points; give --at x,y,z or --line x,y,z:x,y,z:N (or --cell-velocities)");
-    require(!no_loads, "--cells none: with no cell kept there is no flow at the points but the imposed one; it is meant for --cell-velocities");
+    require(!no_loads,
+            "--cells none: with no cell kept there is no flow at the points but the imposed one; it is meant for "
+            "--cell-velocities");
   }
   require(!(no_loads && !keep.empty()), "--cells: give cell numbers or none, not both");
   require(radius > 0 && std::isfinite(radius), "--radius must be a positive number (the probe spheres' radius, in R)");
@@ -129,11 +145,13 @@ int probe(const Args& args) {
   if (!state.empty()) {
     require(std::filesystem::is_regular_file(state), "--state: no checkpoint file '" + state + "'");
     ck = io::read_checkpoint(state);
-    require(ck.shapes.size() == ncells, "--state: " + state + " holds " + std::to_string(ck.shapes.size()) + " cells, the scene " +
-                                           std::to_string(ncells) + "; give the scene that wrote it");
+    require(ck.shapes.size() == ncells, "--state: " + state + " holds " + std::to_string(ck.shapes.size()) +
+                                            " cells, the scene " + std::to_string(ncells) +
+                                            "; give the scene that wrote it");
   }
   for (int k : keep)
-    require(k <= int(ncells), "--cells: the scene has " + std::to_string(ncells) + " cells (got cell " + std::to_string(k) + ")");
+    require(k <= int(ncells),
+            "--cells: the scene has " + std::to_string(ncells) + " cells (got cell " + std::to_string(k) + ")");
   scene::RunModel rm = scene::build(s, PETSC_COMM_WORLD);
   std::vector<sh::ShVector> x = rm.initial;
   const double t = state.empty() ? 0.0 : ck.time;
@@ -159,8 +177,11 @@ int probe(const Args& args) {
       csv << i + 1 << ',' << c[0] << ',' << c[1] << ',' << c[2] << ',' << u[0] << ',' << u[1] << ',' << u[2] << '\n';
     }
     write_csv(csv.str(), out_file);
-    std::fprintf(stderr, "%zu cells at t = %g (%s), loads of %s\n", x.size(), t, state.empty() ? "the scene's start" : state.c_str(),
-                 no_loads ? "no cell" : keep.empty() ? "every cell" : "the cells given by --cells");
+    std::fprintf(stderr, "%zu cells at t = %g (%s), loads of %s\n", x.size(), t,
+                 state.empty() ? "the scene's start" : state.c_str(),
+                 no_loads       ? "no cell"
+                 : keep.empty() ? "every cell"
+                                : "the cells given by --cells");
     return 0;
   }
   // every probe sphere in the fluid: between the walls, and clear of every cell kept
@@ -171,12 +192,14 @@ int probe(const Args& args) {
   for (const Eigen::Vector3d& c : centers) {
     require(std::isfinite(c.norm()), "bics probe: a point is not finite");
     if (s.walls == "two")
-      require(std::abs(c[0]) + radius < 0.5 * s.gap, "probe at " + point_str(c) + ": its sphere of radius " + num(radius) +
-                                                         " crosses a wall (walls at x = +-" + num(0.5 * s.gap) +
+      require(std::abs(c[0]) + radius < 0.5 * s.gap, "probe at " + point_str(c) + ": its sphere of radius " +
+                                                         num(radius) + " crosses a wall (walls at x = +-" +
+                                                         num(0.5 * s.gap) +
                                                          "); move the point towards x = 0 or lower --radius");
     if (s.walls == "one")
       require(c[0] - radius > s.wall, "probe at " + point_str(c) + ": its sphere of radius " + num(radius) +
-                                          " crosses the wall at x = " + num(s.wall) + "; move the point or lower --radius");
+                                          " crosses the wall at x = " + num(s.wall) +
+                                          "; move the point or lower --radius");
     for (std::size_t i = 0; i < surf.size(); ++i) {
       if (!kept[i]) continue;
       double dmin = INFINITY;
@@ -198,13 +221,16 @@ int probe(const Args& args) {
   const auto v = solver::probe(*rm.solver, xk, fk, bodies, centers, radius);
   csv << "x,y,z,ux,uy,uz,mean_ux,mean_uy,mean_uz,lap_ux,lap_uy,lap_uz\n";
   for (const auto& pv : v) {
-    require(std::isfinite(pv.u.norm() + pv.mean.norm() + pv.laplacian.norm()), "bics probe: the flow at " + point_str(pv.center) + " is not finite");
+    require(std::isfinite(pv.u.norm() + pv.mean.norm() + pv.laplacian.norm()),
+            "bics probe: the flow at " + point_str(pv.center) + " is not finite");
     csv << pv.center[0] << ',' << pv.center[1] << ',' << pv.center[2];
-    for (const Eigen::Vector3d* q : {&pv.u, &pv.mean, &pv.laplacian}) csv << ',' << (*q)[0] << ',' << (*q)[1] << ',' << (*q)[2];
+    for (const Eigen::Vector3d* q : {&pv.u, &pv.mean, &pv.laplacian})
+      csv << ',' << (*q)[0] << ',' << (*q)[1] << ',' << (*q)[2];
     csv << '\n';
   }
   write_csv(csv.str(), out_file);
-  std::fprintf(stderr, "%zu points at t = %g (%s), probe radius %g\n", v.size(), t, state.empty() ? "the scene's start" : state.c_str(), radius);
+  std::fprintf(stderr, "%zu points at t = %g (%s), probe radius %g\n", v.size(), t,
+               state.empty() ? "the scene's start" : state.c_str(), radius);
   return 0;
 }
 

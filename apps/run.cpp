@@ -26,17 +26,17 @@
 
 #include "bics/diagnostics/shape.hpp"
 #include "bics/io/checkpoint.hpp"
-#include "bics/surface/closest_point.hpp"
 #include "bics/io/surface_output.hpp"
 #include "bics/scene/build.hpp"
 #include "bics/sh/coeffs.hpp"
+#include "bics/surface/closest_point.hpp"
 #include "bics/util/error.hpp"
-#include "parse.hpp"
-#include "paths.hpp"
 #include "bics/util/log.hpp"
 #include "bics/util/mpi.hpp"
 #include "bics/version.hpp"
 #include "commands.hpp"
+#include "parse.hpp"
+#include "paths.hpp"
 
 namespace bics::app {
 
@@ -84,11 +84,12 @@ std::string csv_header(const scene::Scene& s) {
   std::string h = "t" + u.t + ",step,dt" + u.t + ",gmres_iterations";
   for (std::size_t i = 1; i <= ncells; ++i) {
     const std::string c = ",cell" + std::to_string(i) + "_";
-    h += c + "x" + u.l + c + "y" + u.l + c + "z" + u.l + c + "vx" + u.v + c + "vy" + u.v + c + "vz" + u.v + c + "D" + c + "angle" +
-         c + "volume_error" + c + "area_error";
+    h += c + "x" + u.l + c + "y" + u.l + c + "z" + u.l + c + "vx" + u.v + c + "vy" + u.v + c + "vz" + u.v + c + "D" +
+         c + "angle" + c + "volume_error" + c + "area_error";
   }
   if (has_stresslets(s))
-    for (std::size_t i = 1; i <= ncells; ++i) h += ",cell" + std::to_string(i) + "_Sxx" + u.s + ",cell" + std::to_string(i) + "_Sxz" + u.s;
+    for (std::size_t i = 1; i <= ncells; ++i)
+      h += ",cell" + std::to_string(i) + "_Sxx" + u.s + ",cell" + std::to_string(i) + "_Sxz" + u.s;
   if (ncells == 2) h += ",dX" + u.l + ",dY" + u.l + ",dZ" + u.l + ",gap" + u.l;
   return h;
 }
@@ -108,9 +109,11 @@ std::vector<std::string> rows_until(const fs::path& csv, double t, const std::st
     const std::string& l = lines[i];
     char* end = nullptr;
     const double ti = std::strtod(l.c_str(), &end);
-    const bool whole = std::count(l.begin(), l.end(), ',') == fields && end != l.c_str() && *end == ',' && std::isfinite(ti);
+    const bool whole =
+        std::count(l.begin(), l.end(), ',') == fields && end != l.c_str() && *end == ',' && std::isfinite(ti);
     if (!whole) {
-      require(i + 1 == lines.size(), csv.string() + ":" + std::to_string(i + 1) + " is damaged (not a whole row)" + fix);
+      require(i + 1 == lines.size(),
+              csv.string() + ":" + std::to_string(i + 1) + " is damaged (not a whole row)" + fix);
       break;
     }
     if (ti > t + 1e-12 * std::max(1.0, std::abs(t))) break;
@@ -122,7 +125,8 @@ std::vector<std::string> rows_until(const fs::path& csv, double t, const std::st
 
 // The resolved scene as JSON fields: the run's definition (scene::definition, "cell2.Ca" as
 // cells[1].Ca, numbers and lists typed) and the keys that may change on resume.
-nlohmann::ordered_json resolved_json(const scene::Scene& s, const std::vector<std::pair<std::string, std::string>>& def) {
+nlohmann::ordered_json resolved_json(const scene::Scene& s,
+                                     const std::vector<std::pair<std::string, std::string>>& def) {
   auto value = [](const std::string& key, const std::string& v) -> nlohmann::ordered_json {
     if (v == "true" || v == "false") return v == "true";
     for (const char* k : {"numerics.p", "numerics.upsample", "numerics.wall_order", "numerics.precondition_every"})
@@ -175,11 +179,15 @@ nlohmann::ordered_json units_json(const scene::Scene& s) {
                               {"stress", "mu shear_rate (mu: the suspending fluid's viscosity)"}};
   if (s.units.system == "physical") {
     const double R = s.units.radius_um * 1e-6, rate = s.units.shear_rate_per_s, mu = s.units.viscosity_mPas * 1e-3;
-    u["SI"] = {{"R_m", R}, {"time_s", 1.0 / rate}, {"velocity_m_per_s", rate * R}, {"stress_Pa", mu * rate},
+    u["SI"] = {{"R_m", R},
+               {"time_s", 1.0 / rate},
+               {"velocity_m_per_s", rate * R},
+               {"stress_Pa", mu * rate},
                {"tension_N_per_m", mu * rate * R}};
   }
-  u["diagnostics_and_surfaces"] = s.output.units == "physical" ? "um, s, um/s, Pa um^3 (the columns' suffixes name them)"
-                                                               : "R, 1/shear_rate, shear_rate R, mu shear_rate R^3";
+  u["diagnostics_and_surfaces"] = s.output.units == "physical"
+                                      ? "um, s, um/s, Pa um^3 (the columns' suffixes name them)"
+                                      : "R, 1/shear_rate, shear_rate R, mu shear_rate R^3";
   return u;
 }
 
@@ -210,25 +218,26 @@ int run(const Args& args) {
   long max_steps = -1;
   std::vector<std::string> allowed;  // --allow-changed: definition keys --from may change
   const std::string usage =
-      "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT [--allow-changed KEY,...]] [--max-steps N]";
+      "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT [--allow-changed KEY,...]] "
+      "[--max-steps N]";
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--output") {
       require(i + 1 < args.size(), "-o needs a directory; " + usage);
       out_dir = args[++i];
-    } else if (a == "--overwrite") overwrite = true;
+    } else if (a == "--overwrite")
+      overwrite = true;
     else if (a == "--from") {
       require(i + 1 < args.size(), "--from needs a checkpoint file (checkpoint-*.h5 of another run); " + usage);
       from = args[++i];
-    }
-    else if (a == "--resume") resume = true;
+    } else if (a == "--resume")
+      resume = true;
     else if (a == "--allow-changed") {
       require(i + 1 < args.size(), "--allow-changed needs keys such as cell.Ca or cell2.Ca,domain.gap; " + usage);
       std::stringstream ss(args[++i]);
       for (std::string k; std::getline(ss, k, ',');)
         if (!k.empty()) allowed.push_back(k);
-    }
-    else if (a == "--max-steps") {
+    } else if (a == "--max-steps") {
       require(i + 1 < args.size(), "--max-steps needs a number; " + usage);
       const std::string& v = args[++i];
       std::size_t n = 0;
@@ -238,42 +247,49 @@ int run(const Args& args) {
         n = 0;
       }
       require(n == v.size() && n > 0 && max_steps >= 1, "--max-steps takes a whole number >= 1 (got '" + v + "')");
-    } else if (a.rfind("--", 0) == 0) throw Error("bics run: unknown option '" + a + "'; " + usage);
-    else if (a[0] == '-') i += petsc_option(args, i, "bics run") - 1;
-    else if (scene_path.empty()) scene_path = a;
-    else throw Error("bics run takes one scene (got '" + scene_path + "' and '" + a + "'); " + usage);
+    } else if (a.rfind("--", 0) == 0)
+      throw Error("bics run: unknown option '" + a + "'; " + usage);
+    else if (a[0] == '-')
+      i += petsc_option(args, i, "bics run") - 1;
+    else if (scene_path.empty())
+      scene_path = a;
+    else
+      throw Error("bics run takes one scene (got '" + scene_path + "' and '" + a + "'); " + usage);
   }
   require(!scene_path.empty(), usage);
   require(!(overwrite && resume), "--overwrite and --resume exclude each other: continue a run or start it anew");
   require(!(resume && !from.empty()),
-          "--resume and --from exclude each other: --resume continues the run in -o DIR, --from starts a new one from another run's checkpoint");
+          "--resume and --from exclude each other: --resume continues the run in -o DIR, --from starts a new one from "
+          "another run's checkpoint");
   require(allowed.empty() || !from.empty(),
-          "--allow-changed goes with --from (a new run from a checkpoint); --resume continues a run only as it was defined");
+          "--allow-changed goes with --from (a new run from a checkpoint); --resume continues a run only as it was "
+          "defined");
   const scene::Scene s = scene::load_scene(scene_path);  // validates; nothing written yet
   const auto definition = scene::definition(s);
   std::vector<std::string> changed;  // --from: the definition keys that differ and were allowed
   std::vector<std::string> notes;    // printed with the resolved scene
-  io::Checkpoint start;  // --from: read and checked before anything is written
+  io::Checkpoint start;              // --from: read and checked before anything is written
   if (!from.empty()) {
     require(fs::is_regular_file(from), "--from: no checkpoint file '" + from + "'");
     start = io::read_checkpoint(from);
     require(start.shapes.size() == s.cells.size(), "--from: " + from + " holds " + std::to_string(start.shapes.size()) +
-                                                        " cells, the scene " + std::to_string(s.cells.size()) +
-                                                        "; start from a checkpoint of a run of the same cells");
+                                                       " cells, the scene " + std::to_string(s.cells.size()) +
+                                                       "; start from a checkpoint of a run of the same cells");
     require(start.time < s.numerics.t_end, "--from: the checkpoint is at t = " + std::to_string(start.time) +
                                                ", not before the scene's t_end; raise t_end");
   }
   if (!from.empty() && start.definition.empty()) {
-    notes.push_back("the checkpoint was written by an earlier bics, without its run's definition: the scene could not be compared with it");
+    notes.push_back(
+        "the checkpoint was written by an earlier bics, without its run's definition: the scene could not be compared "
+        "with it");
   } else if (!from.empty()) {
     // a new run from another run's state: its numerics may differ; the domain and the cells'
     // parameters (not their initial centers and axes, which the state replaces) only if allowed
     std::vector<std::string> refused;
     for (const std::string& d : io::definition_changes(start.definition, definition, from_may_change)) {
       const std::string key = d.substr(0, d.find(':'));
-      const std::string generic = key.rfind("cell", 0) == 0 && key.find('.') != std::string::npos
-                                      ? "cell" + key.substr(key.find('.'))
-                                      : key;
+      const std::string generic =
+          key.rfind("cell", 0) == 0 && key.find('.') != std::string::npos ? "cell" + key.substr(key.find('.')) : key;
       const bool ok = std::find(allowed.begin(), allowed.end(), key) != allowed.end() ||
                       std::find(allowed.begin(), allowed.end(), generic) != allowed.end();
       (ok ? changed : refused).push_back(d);
@@ -281,7 +297,8 @@ int run(const Args& args) {
     if (!refused.empty()) {
       std::string m = "--from: the scene changes what defined the run of " + from + ":";
       for (const auto& r : refused) m += "\n  " + r;
-      throw Error(m + "\nundo the change, or allow it explicitly with --allow-changed KEY[,KEY...] (cell.Ca: every cell's Ca)");
+      throw Error(
+          m + "\nundo the change, or allow it explicitly with --allow-changed KEY[,KEY...] (cell.Ca: every cell's Ca)");
     }
   }
   if (out_dir.empty()) out_dir = "out/" + fs::path(scene_path).stem().string();
@@ -308,10 +325,12 @@ int run(const Args& args) {
       why.clear();
       break;
     }
-    require(why.empty(), "--resume: no checkpoint in " + out_dir + " can be read:" + why +
-                             "\nstart the run anew with --overwrite");
+    require(why.empty(),
+            "--resume: no checkpoint in " + out_dir + " can be read:" + why + "\nstart the run anew with --overwrite");
     if (resumed.definition.empty()) {
-      notes.push_back("the checkpoint was written by an earlier bics, without its run's definition: the scene could not be compared with it");
+      notes.push_back(
+          "the checkpoint was written by an earlier bics, without its run's definition: the scene could not be "
+          "compared with it");
     } else {
       const std::vector<std::string> d = io::definition_changes(resumed.definition, definition);
       if (!d.empty()) {
@@ -321,7 +340,10 @@ int run(const Args& args) {
                     ckpts.back().string() + " -o NEW_DIR (--allow-changed KEY for a cell parameter)");
       }
     }
-    notes.push_back("resuming: numerics.t_end, numerics.dt, numerics.volume_correction, numerics.kernel_cache, numerics.wall_smooth, numerics.pair_cutoff and [output] are taken from the scene; everything else must match the run");
+    notes.push_back(
+        "resuming: numerics.t_end, numerics.dt, numerics.volume_correction, numerics.kernel_cache, "
+        "numerics.wall_smooth, numerics.pair_cutoff and [output] are taken from the scene; everything else must match "
+        "the run");
   }
   // --resume: the diagnostics rows up to the checkpoint's time, checked before anything is written
   const fs::path csv = dir / "diagnostics.csv";
@@ -329,9 +351,12 @@ int run(const Args& args) {
   if (resume && fs::exists(csv)) keep = rows_until(csv, resumed.time * OutputUnits(s).time, csv_header(s));
   if (!from.empty())
     require(fs::weakly_canonical(fs::absolute(from).parent_path()) != fs::weakly_canonical(fs::absolute(dir)),
-            "--from: the checkpoint lies in the output directory " + out_dir + "; continue that run with --resume, or write the new one elsewhere with -o");
+            "--from: the checkpoint lies in the output directory " + out_dir +
+                "; continue that run with --resume, or write the new one elsewhere with -o");
   if (finished && !overwrite && !resume)
-    throw Error(out_dir + " holds a finished run; use --overwrite to replace it, -o for another directory, or --resume with a later t_end to continue it");
+    throw Error(out_dir +
+                " holds a finished run; use --overwrite to replace it, -o for another directory, or --resume with a "
+                "later t_end to continue it");
   if (!finished && !ckpts.empty() && !overwrite && !resume)
     throw Error(out_dir + " holds an unfinished run; use --resume to continue it or --overwrite to start anew");
 
@@ -360,16 +385,19 @@ int run(const Args& args) {
     if (rank == 0 && resume && !adaptive && std::abs(dt - c.dt) > 1e-12 * c.dt)
       std::fprintf(stderr, "resuming with the scene's dt = %g (the checkpoint's steps were %g)\n", dt, c.dt);
     if (rank == 0 && !resume) {
-      const std::string how = q == p ? "as they are" : (q < p ? "padded" : "truncated") + std::string(" to p = ") + std::to_string(p);
-      std::fprintf(stderr, "starting from %s at t = %g: shapes of order %d %s, dt = %g\n", from.c_str(), c.time, q, how.c_str(), dt);
+      const std::string how =
+          q == p ? "as they are" : (q < p ? "padded" : "truncated") + std::string(" to p = ") + std::to_string(p);
+      std::fprintf(stderr, "starting from %s at t = %g: shapes of order %d %s, dt = %g\n", from.c_str(), c.time, q,
+                   how.c_str(), dt);
     }
     // the state must lie in this domain (a --from of another gap, or a damaged state)
     for (std::size_t i = 0; i < c.shapes.size() && s.walls != "none"; ++i) {
       const double lo = surface::extreme_coordinate(c.shapes[i], 0, -1, 2 * q);
       const double hi = surface::extreme_coordinate(c.shapes[i], 0, 1, 2 * q);
       const bool out = s.walls == "one" ? lo <= s.wall : (lo <= -0.5 * s.gap || hi >= 0.5 * s.gap);
-      require(!out, std::string(resume ? "--resume" : "--from") + ": in the state at t = " + std::to_string(c.time) + " cell " +
-                        std::to_string(i + 1) + " spans x = " + std::to_string(lo) + " ... " + std::to_string(hi) +
+      require(!out, std::string(resume ? "--resume" : "--from") + ": in the state at t = " + std::to_string(c.time) +
+                        " cell " + std::to_string(i + 1) + " spans x = " + std::to_string(lo) + " ... " +
+                        std::to_string(hi) +
                         ", beyond a wall of this scene's domain; start from a state that fits between its walls");
     }
     // on --resume a checkpoint of another order is refused by restore (run.h5's mesh is fixed)
@@ -416,8 +444,8 @@ int run(const Args& args) {
       const auto td = diagnostics::taylor_deformation(sf);
       Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
       if (st) S = diagnostics::stresslet(sf, tp.synthesize(f[i]));
-      rows.push_back({c.x(), c.y(), c.z(), td.D, td.angle, sim.drift()[i].volume_error, sim.drift()[i].area_error, S(0, 0),
-                      S(0, 2)});
+      rows.push_back({c.x(), c.y(), c.z(), td.D, td.angle, sim.drift()[i].volume_error, sim.drift()[i].area_error,
+                      S(0, 0), S(0, 2)});
     }
     return gather_rows(rows, comm);
   };
@@ -434,7 +462,8 @@ int run(const Args& args) {
       if (rank == 0) {
         Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // moves cell 1 to its image nearest cell 2
         if (s.lateral == "periodic")
-          shift = {0.0, s.box_y * std::round((now[1].y - now[0].y) / s.box_y), s.box_z * std::round((now[1].z - now[0].z) / s.box_z)};
+          shift = {0.0, s.box_y * std::round((now[1].y - now[0].y) / s.box_y),
+                   s.box_z * std::round((now[1].z - now[0].z) / s.box_z)};
         gap = surface::min_signed_distance(both[0], both[1], 2 * p, shift);
       }
     }
@@ -444,10 +473,11 @@ int run(const Args& args) {
     for (std::size_t i = 0; i < now.size(); ++i) {
       const CellRow& r = now[i];
       const double h = dt_last > 0 ? dt_last : 1.0;
-      const double vx = before.empty() ? 0.0 : (r.x - before[i].x) / h, vy = before.empty() ? 0.0 : (r.y - before[i].y) / h,
+      const double vx = before.empty() ? 0.0 : (r.x - before[i].x) / h,
+                   vy = before.empty() ? 0.0 : (r.y - before[i].y) / h,
                    vz = before.empty() ? 0.0 : (r.z - before[i].z) / h;
-      out << "," << r.x * L << "," << r.y * L << "," << r.z * L << "," << vx * V << "," << vy * V << "," << vz * V << "," << r.D
-          << "," << r.angle << "," << r.dV << "," << r.dA;
+      out << "," << r.x * L << "," << r.y * L << "," << r.z * L << "," << vx * V << "," << vy * V << "," << vz * V
+          << "," << r.D << "," << r.angle << "," << r.dV << "," << r.dA;
     }
     if (stresslets)
       for (const CellRow& r : now) out << "," << r.Sxx * ou.stresslet << "," << r.Sxz * ou.stresslet;
@@ -512,7 +542,8 @@ int run(const Args& args) {
       log::StageScope in_stepping(stepping);
       sim.step(until);
     }
-    for (; logged < sim.log().size(); ++logged) std::fprintf(stderr, "%s\n", sim.log()[logged].c_str());  // volume corrections
+    for (; logged < sim.log().size(); ++logged)
+      std::fprintf(stderr, "%s\n", sim.log()[logged].c_str());  // volume corrections
     ++steps_here;
     log::StageScope in_output(output);
     if (sim.time() >= next_out - 1e-9 * sim.last_dt() || at_end()) {
@@ -521,8 +552,8 @@ int run(const Args& args) {
       if (rank == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_end - sim.time());
-        std::fprintf(stderr, "t = %.10g / %.10g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n", sim.time(), t_end,
-                     sim.steps(), sim.last_dt(), gmres_iterations(), el, left);
+        std::fprintf(stderr, "t = %.10g / %.10g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n",
+                     sim.time(), t_end, sim.steps(), sim.last_dt(), gmres_iterations(), el, left);
       }
     }
     if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (at_end() && s.output.surfaces)) {
@@ -542,8 +573,9 @@ int run(const Args& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double wall_total = wall_before + wall;
   if (stopped) {
-    if (rank == 0) std::printf("stopped after %ld steps at t = %.6g; continue with: bics run %s -o %s --resume\n", steps_here,
-                               sim.time(), scene_path.c_str(), out_dir.c_str());
+    if (rank == 0)
+      std::printf("stopped after %ld steps at t = %.6g; continue with: bics run %s -o %s --resume\n", steps_here,
+                  sim.time(), scene_path.c_str(), out_dir.c_str());
     return 0;
   }
   const std::vector<CellRow> final_rows = local_rows();
@@ -561,7 +593,10 @@ int run(const Args& args) {
     j["steps"] = sim.steps();
     j["wall_seconds"] = wall_total;
     for (const CellRow& r : final_rows)
-      j["cells"].push_back({{"centroid", {r.x, r.y, r.z}}, {"D", r.D}, {"angle", r.angle}, {"volume_error", r.dV},
+      j["cells"].push_back({{"centroid", {r.x, r.y, r.z}},
+                            {"D", r.D},
+                            {"angle", r.angle},
+                            {"volume_error", r.dV},
                             {"area_error", r.dA}});
     nlohmann::ordered_json timing = nlohmann::ordered_json::object();
     for (const auto& [name, seconds] : log::times()) timing[name] = seconds;
@@ -571,7 +606,8 @@ int run(const Args& args) {
     js.close();
     require(bool(js), "cannot write " + (dir / "summary.json.tmp").string() + "; is the disk full?");
     fs::rename(dir / "summary.json.tmp", dir / "summary.json");
-    std::printf("finished: t = %.6g, %d steps, %.1f s; results in %s\n", sim.time(), sim.steps(), wall, out_dir.c_str());
+    std::printf("finished: t = %.6g, %d steps, %.1f s; results in %s\n", sim.time(), sim.steps(), wall,
+                out_dir.c_str());
   }
   return 0;
 }

@@ -21,16 +21,18 @@ struct AccuracyRow {
 class AccuracyTable {
  public:
   explicit AccuracyTable(bool csv) : csv_(csv) {
-    if (csv_) std::printf("case,quantity,param,value,error,seconds\n");
-    else std::printf("%-16s %-22s %6s %22s %12s %12s\n", "case", "quantity", "param", "value", "error", "seconds");
+    if (csv_)
+      std::printf("case,quantity,param,value,error,seconds\n");
+    else
+      std::printf("%-16s %-22s %6s %22s %12s %12s\n", "case", "quantity", "param", "value", "error", "seconds");
   }
   void add(const AccuracyRow& r) {
     if (csv_)
-      std::printf("%s,%s,%.17g,%.17g,%.6e,%.6e\n", r.study_case.c_str(), r.quantity.c_str(), r.param, r.value,
-                  r.error, r.seconds);
+      std::printf("%s,%s,%.17g,%.17g,%.6e,%.6e\n", r.study_case.c_str(), r.quantity.c_str(), r.param, r.value, r.error,
+                  r.seconds);
     else
-      std::printf("%-16s %-22s %6g %22.15g %12.3e %12.3e\n", r.study_case.c_str(), r.quantity.c_str(), r.param,
-                  r.value, r.error, r.seconds);
+      std::printf("%-16s %-22s %6g %22.15g %12.3e %12.3e\n", r.study_case.c_str(), r.quantity.c_str(), r.param, r.value,
+                  r.error, r.seconds);
     std::fflush(stdout);
   }
 
@@ -65,8 +67,8 @@ inline StudyOptions parse_study_options(const std::vector<std::string>& args, co
       throw Error("bics accuracy " + study + ": unknown argument '" + args[i] + "'; " + usage);
     }
   }
-  require(o.pmax >= lo && o.pmax <= hi,
-          "--pmax must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + std::to_string(o.pmax) + ")");
+  require(o.pmax >= lo && o.pmax <= hi, "--pmax must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                            "] (got " + std::to_string(o.pmax) + ")");
   return o;
 }
 

@@ -21,9 +21,13 @@ namespace {
 std::string scene_text(int n, bool cutoff) {
   const double L = 6.0 * std::sqrt(double(n));
   return "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [" + std::to_string(L) + ", " +
-         std::to_string(L) + "]\n[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = 0.15\n"
-         "[placement]\ncount = " + std::to_string(n) + "\nseed = 1\n[numerics]\np = 6\nkernel_tol = 1e-6\n"
-         "wall_smooth = \"spectral\"\npair_cutoff = " + (cutoff ? "true" : "false") + "\n";
+         std::to_string(L) +
+         "]\n[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = 0.15\n"
+         "[placement]\ncount = " +
+         std::to_string(n) +
+         "\nseed = 1\n[numerics]\np = 6\nkernel_tol = 1e-6\n"
+         "wall_smooth = \"spectral\"\npair_cutoff = " +
+         (cutoff ? "true" : "false") + "\n";
 }
 
 struct Setup {
@@ -48,7 +52,8 @@ void BM_ManyCells(benchmark::State& st) {
   const bool cutoff = st.range(1) != 0;
   Setup& s = setup(n, cutoff);
   for (auto _ : st) benchmark::DoNotOptimize(s.rm.model->velocity(s.shapes));
-  st.counters["s_per_cell"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["s_per_cell"] =
+      benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   st.SetLabel(std::string("capsules, area fraction pi/36, W=3, p=6, ") + (cutoff ? "pair cutoff" : "all pairs"));
 }
 }  // namespace

@@ -53,7 +53,8 @@ Setup& setup(int p, int walls) {
   auto& s = cache[{p, walls}];
   if (!s) {
     s = std::make_unique<Setup>();
-    const scene::Scene sc = scene::parse_scene(scene_text(p, walls > 0, walls == 2), walls ? "default (walls, box)" : "default (no walls)");
+    const scene::Scene sc =
+        scene::parse_scene(scene_text(p, walls > 0, walls == 2), walls ? "default (walls, box)" : "default (no walls)");
     s->rm = scene::build(sc, PETSC_COMM_WORLD);
     for (const auto& x : s->rm.initial) s->shapes.push_back(surface::shapes::smoothly_deformed(x, 0.05));
   }
@@ -88,7 +89,8 @@ const Pairs& pairs() {
   return p;
 }
 const kernels::PeriodicTwoWallKernel& periodic_kernel() {
-  static const kernels::PeriodicTwoWallKernel k(3.0, kernels::TwoWallTable::Options{1e-6, "", MPI_COMM_SELF}, 18.0, 36.0);
+  static const kernels::PeriodicTwoWallKernel k(3.0, kernels::TwoWallTable::Options{1e-6, "", MPI_COMM_SELF}, 18.0,
+                                                36.0);
   return k;
 }
 
@@ -179,7 +181,10 @@ void BM_SmoothSum(benchmark::State& st) {
 BENCHMARK(BM_SmoothNearestImage);
 BENCHMARK(BM_PeriodicPart);
 BENCHMARK(BM_FreeSpaceStokeslet);
-BENCHMARK(BM_SmoothSum)->ArgsProduct({{98, 162, 338}, {0, 1}})->ArgNames({"n", "spectral"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothSum)
+    ->ArgsProduct({{98, 162, 338}, {0, 1}})
+    ->ArgNames({"n", "spectral"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Velocity)->ArgsProduct({{6, 8, 12}, {1, 2, 0}})->ArgNames({"p", "walls"})->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) { return run_benchmarks(argc, argv); }

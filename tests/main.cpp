@@ -1,8 +1,8 @@
 // Test main: PETSc (and MPI) around Catch2, so tests of parallel paths can run at any np.
 // Tests tagged [parallel] are run by ctest at np = 1 and np = 2.
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
 #include <petscsys.h>
+#include <catch2/catch.hpp>
 
 int main(int argc, char** argv) {
   // PETSc must not see Catch's arguments: initialize with argv[0] only.

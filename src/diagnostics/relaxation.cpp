@@ -29,7 +29,8 @@ Linear fit_linear(const std::vector<double>& t, const std::vector<double>& y, do
 }
 }  // namespace
 
-RelaxationFit fit_relaxation(const std::vector<double>& t, const std::vector<double>& y, double tau_min, double tau_max) {
+RelaxationFit fit_relaxation(const std::vector<double>& t, const std::vector<double>& y, double tau_min,
+                             double tau_max) {
   require(t.size() == y.size() && t.size() >= 4, "fit_relaxation: needs at least four points");
   require(tau_min > 0.0 && tau_max > tau_min, "fit_relaxation: needs 0 < tau_min < tau_max");
   constexpr int kGrid = 200;
@@ -48,8 +49,10 @@ RelaxationFit fit_relaxation(const std::vector<double>& t, const std::vector<dou
   double c = b - g * (b - a), d = a + g * (b - a);
   double fc = fit_linear(t, y, std::exp(c)).ss, fd = fit_linear(t, y, std::exp(d)).ss;
   for (int it = 0; it < 60 && b - a > 1e-10; ++it) {
-    if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = fit_linear(t, y, std::exp(c)).ss;
-    else a = c, c = d, fc = fd, d = a + g * (b - a), fd = fit_linear(t, y, std::exp(d)).ss;
+    if (fc < fd)
+      b = d, d = c, fd = fc, c = b - g * (b - a), fc = fit_linear(t, y, std::exp(c)).ss;
+    else
+      a = c, c = d, fc = fd, d = a + g * (b - a), fd = fit_linear(t, y, std::exp(d)).ss;
   }
   f.tau = std::exp(0.5 * (a + b));
   const Linear l = fit_linear(t, y, f.tau);

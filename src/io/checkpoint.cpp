@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 #include "bics/solver/simulation.hpp"
 #include "bics/util/error.hpp"
@@ -40,7 +40,8 @@ void write_doubles(hid_t file, const char* name, const std::vector<double>& v, C
   sum.add(v);
 }
 void write_string_attr(hid_t obj, const char* name, const std::string& value) {
-  if (!util::h5::write_attr(obj, name, value)) throw Error(std::string("cannot write the checkpoint attribute ") + name);
+  if (!util::h5::write_attr(obj, name, value))
+    throw Error(std::string("cannot write the checkpoint attribute ") + name);
 }
 bool read_string_attr(hid_t obj, const char* name, std::string& out) {
   const std::optional<std::string> v = util::h5::read_string_attr(obj, name);
@@ -61,7 +62,8 @@ struct Reader {
     if (!read) damaged(std::string("its dataset ") + name + " cannot be read");
     const std::vector<double>& v = *read;
     if (expected != std::size_t(-1) && v.size() != expected)
-      damaged(std::string("its dataset ") + name + " holds " + std::to_string(v.size()) + " values, not " + std::to_string(expected));
+      damaged(std::string("its dataset ") + name + " holds " + std::to_string(v.size()) + " values, not " +
+              std::to_string(expected));
     sum.add(v);
     return v;
   }
@@ -113,9 +115,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   util::h5::quiet_errors();
   if (!std::filesystem::is_regular_file(path)) throw Error("no checkpoint file " + path);
   if (H5Fis_hdf5(path.c_str()) <= 0)
-    throw Error("the checkpoint " + path + " is damaged: it is not an HDF5 file (truncated or overwritten); continue from another checkpoint");
+    throw Error("the checkpoint " + path +
+                " is damaged: it is not an HDF5 file (truncated or overwritten); continue from another checkpoint");
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw Error("the checkpoint " + path + " is damaged: HDF5 cannot open it; continue from another checkpoint");
+  if (f < 0)
+    throw Error("the checkpoint " + path + " is damaged: HDF5 cannot open it; continue from another checkpoint");
   Reader r{f, path, {}};
   try {
     Checkpoint c;
@@ -178,8 +182,10 @@ std::vector<std::string> definition_changes(const std::vector<std::pair<std::str
   for (const auto& [k, v] : checkpoint) {
     if (skip && skip(k)) continue;
     const std::string* s = find(scene, k);
-    if (!s) out.push_back(k + ": the checkpoint has " + v + ", the scene has no such key");
-    else if (*s != v) out.push_back(k + ": the checkpoint has " + v + ", the scene " + *s);
+    if (!s)
+      out.push_back(k + ": the checkpoint has " + v + ", the scene has no such key");
+    else if (*s != v)
+      out.push_back(k + ": the checkpoint has " + v + ", the scene " + *s);
   }
   for (const auto& [k, v] : scene)
     if (!(skip && skip(k)) && !find(checkpoint, k)) out.push_back(k + ": the scene has " + v + ", the checkpoint none");

@@ -18,17 +18,21 @@ namespace fs = std::filesystem;
 
 namespace {
 void set_attr(hid_t obj, const char* name, const std::string& value) {
-  if (!util::h5::write_attr(obj, name, value)) throw Error(std::string("cannot write the attribute ") + name + " to run.h5");
+  if (!util::h5::write_attr(obj, name, value))
+    throw Error(std::string("cannot write the attribute ") + name + " to run.h5");
 }
 void set_attr(hid_t obj, const char* name, double value) {
-  if (!util::h5::write_attr(obj, name, value)) throw Error(std::string("cannot write the attribute ") + name + " to run.h5");
+  if (!util::h5::write_attr(obj, name, value))
+    throw Error(std::string("cannot write the attribute ") + name + " to run.h5");
 }
 double get_attr(hid_t obj, const char* name) { return util::h5::read_double_attr(obj, name).value_or(NAN); }
 void write_array(hid_t loc, const char* name, const std::vector<double>& v, hsize_t rows, hsize_t cols) {
-  if (!util::h5::write_doubles(loc, name, v.data(), rows, cols)) throw Error(std::string("cannot write ") + name + " to run.h5");
+  if (!util::h5::write_doubles(loc, name, v.data(), rows, cols))
+    throw Error(std::string("cannot write ") + name + " to run.h5");
 }
 void write_array(hid_t loc, const char* name, const std::vector<int>& v, hsize_t rows, hsize_t cols) {
-  if (!util::h5::write_ints(loc, name, v.data(), rows, cols)) throw Error(std::string("cannot write ") + name + " to run.h5");
+  if (!util::h5::write_ints(loc, name, v.data(), rows, cols))
+    throw Error(std::string("cannot write ") + name + " to run.h5");
 }
 struct Listing {
   std::vector<std::pair<std::string, double>> frames;
@@ -157,12 +161,15 @@ void SurfaceWriter::write_xmf() const {
       for (int c = 1; c <= fr.cells; ++c) {
         o << "    <Grid Name=\"cell_" << c << "\" GridType=\"Uniform\">\n"
           << "     <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << nquads_ << "\">\n"
-          << "      <DataItem Dimensions=\"" << nquads_ << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">run.h5:/topology</DataItem>\n"
+          << "      <DataItem Dimensions=\"" << nquads_
+          << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">run.h5:/topology</DataItem>\n"
           << "     </Topology>\n     <Geometry GeometryType=\"XYZ\">\n"
-          << "      <DataItem Dimensions=\"" << npts_ << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/frames/"
-          << fr.name << "/cell_" << c << "</DataItem>\n     </Geometry>\n"
+          << "      <DataItem Dimensions=\"" << npts_
+          << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/frames/" << fr.name << "/cell_" << c
+          << "</DataItem>\n     </Geometry>\n"
           << "     <Attribute Name=\"cell\" AttributeType=\"Scalar\" Center=\"Grid\">\n"
-          << "      <DataItem Dimensions=\"1\" NumberType=\"Int\" Format=\"XML\">" << c << "</DataItem>\n     </Attribute>\n"
+          << "      <DataItem Dimensions=\"1\" NumberType=\"Int\" Format=\"XML\">" << c
+          << "</DataItem>\n     </Attribute>\n"
           << "    </Grid>\n";
       }
       o << "   </Grid>\n";

@@ -84,7 +84,8 @@ Eigen::Vector3d to_local(const Eigen::Vector3d& v, double wall_x, int side) {
 
 }  // namespace
 
-Eigen::Matrix3d blake_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side, bool regular) {
+Eigen::Matrix3d blake_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side,
+                             bool regular) {
   const Eigen::Vector3d xl = to_local(x, wall_x, side), yl = to_local(y, wall_x, side);
   double G[3][3], P[3];
   blake_local<double>({xl[0], xl[1], xl[2]}, yl, regular, G, P);
@@ -95,7 +96,8 @@ Eigen::Matrix3d blake_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y,
   return Pm * Gl * Pm.transpose();
 }
 
-Eigen::Vector3d blake_pressure(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side, bool regular) {
+Eigen::Vector3d blake_pressure(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side,
+                               bool regular) {
   const Eigen::Vector3d xl = to_local(x, wall_x, side), yl = to_local(y, wall_x, side);
   double G[3][3], P[3];
   blake_local<double>({xl[0], xl[1], xl[2]}, yl, regular, G, P);
@@ -115,8 +117,7 @@ std::array<Eigen::Matrix3d, 3> blake_stress(const Eigen::Vector3d& y, const Eige
   std::array<Eigen::Matrix3d, 3> Tl;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k)
-        Tl[i](j, k) = (j == k ? -P[i].v : 0.0) + G[j][i].g[k] + G[k][i].g[j];
+      for (int k = 0; k < 3; ++k) Tl[i](j, k) = (j == k ? -P[i].v : 0.0) + G[j][i].g[k] + G[k][i].g[j];
   // rotate all three indices to global axes
   std::array<Eigen::Matrix3d, 3> T;
   for (int a = 0; a < 3; ++a) {
@@ -133,9 +134,11 @@ WallScalars blake_image_scalars(double rho, double xt, double xs, double wall_x,
     const double h = side * (xs - wall_x), R0 = rho, R3 = side * (xt - wall_x) + h;
     const double iR = 1.0 / std::sqrt(R0 * R0 + R3 * R3), iR3 = iR * iR * iR, iR5 = iR3 * iR * iR;
     const double hR0R3 = 3.0 * R0 * R3 * iR5;
-    const double G00 = -(iR + R0 * R0 * iR3) + 2.0 * h * (h * iR3 - 3.0 * h * R0 * R0 * iR5 - R3 * iR3 + 3.0 * R0 * R0 * R3 * iR5);
+    const double G00 =
+        -(iR + R0 * R0 * iR3) + 2.0 * h * (h * iR3 - 3.0 * h * R0 * R0 * iR5 - R3 * iR3 + 3.0 * R0 * R0 * R3 * iR5);
     const double G11 = -iR + 2.0 * h * (h * iR3 - R3 * iR3);
-    const double G22 = -(iR + R3 * R3 * iR3) - 2.0 * h * (h * iR3 - 3.0 * h * R3 * R3 * iR5 - R3 * iR3 + 3.0 * R3 * R3 * R3 * iR5);
+    const double G22 =
+        -(iR + R3 * R3 * iR3) - 2.0 * h * (h * iR3 - 3.0 * h * R3 * R3 * iR5 - R3 * iR3 + 3.0 * R3 * R3 * R3 * iR5);
     const double G02 = -R0 * R3 * iR3 - 2.0 * h * (-h * hR0R3 - R0 * iR3 + R3 * hR0R3);
     const double G20 = -R0 * R3 * iR3 + 2.0 * h * (-h * hR0R3 + R0 * iR3 + R3 * hR0R3);
     const double P0 = -2.0 * R0 * iR3 + 4.0 * h * hR0R3, P2 = -2.0 * R3 * iR3 + 4.0 * h * (iR3 - 3.0 * R3 * R3 * iR5);
@@ -145,7 +148,8 @@ WallScalars blake_image_scalars(double rho, double xt, double xs, double wall_x,
     return w;
   }
   // local axes: (y, z, side (x - wall)); the target (xt, rho, 0) as a dual number in (rho, -, xt)
-  std::array<Dual, 3> tl = {Dual(rho, Eigen::Vector3d::UnitX()), Dual(0.0), Dual(side * (xt - wall_x), side * Eigen::Vector3d::UnitZ())};
+  std::array<Dual, 3> tl = {Dual(rho, Eigen::Vector3d::UnitX()), Dual(0.0),
+                            Dual(side * (xt - wall_x), side * Eigen::Vector3d::UnitZ())};
   const Eigen::Vector3d sl(0.0, 0.0, side * (xs - wall_x));
   Dual G[3][3], P[3];
   blake_local<Dual>(tl, sl, true, G, P);
@@ -204,14 +208,16 @@ std::string BlakeKernel::name() const {
 }
 
 namespace {
-void blake_stokeslet_sum(const Points& x, const Points& y, const Points& q, Points& u, double xw, int side, bool regular) {
+void blake_stokeslet_sum(const Points& x, const Points& y, const Points& q, Points& u, double xw, int side,
+                         bool regular) {
   log::Scope scope(log::event("KernelOneWall"));
   for (Eigen::Index t = 0; t < x.rows(); ++t)
     for (Eigen::Index s = 0; s < y.rows(); ++s)
-      u.row(t) += (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), xw, side, regular) * q.row(s).transpose()).transpose();
+      u.row(t) += (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), xw, side, regular) * q.row(s).transpose())
+                      .transpose();
 }
-void blake_stresslet_sum(const Points& x, const Points& y, const Points& n, const Points& m, Points& u, double xw, int side,
-                         bool regular) {
+void blake_stresslet_sum(const Points& x, const Points& y, const Points& n, const Points& m, Points& u, double xw,
+                         int side, bool regular) {
   log::Scope scope(log::event("KernelOneWall"));
   for (Eigen::Index t = 0; t < x.rows(); ++t)
     for (Eigen::Index s = 0; s < y.rows(); ++s) {
@@ -230,7 +236,8 @@ void BlakeKernel::regular_stokeslet(const Points& x, const Points& y, const Poin
 void BlakeKernel::stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
   blake_stresslet_sum(x, y, n, m, u, xw_, side_, false);
 }
-void BlakeKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+void BlakeKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m,
+                                    Points& u) const {
   blake_stresslet_sum(x, y, n, m, u, xw_, side_, true);
 }
 

@@ -22,7 +22,8 @@ BICS_PAIR_KERNEL Eigen::Vector3d stokeslet_sum(const Eigen::Vector3d& x, const P
   return {u0, u1, u2};
 }
 
-BICS_PAIR_KERNEL Eigen::Vector3d stresslet_sum(const Eigen::Vector3d& x, const Points& y, const Points& n, const Points& m) {
+BICS_PAIR_KERNEL Eigen::Vector3d stresslet_sum(const Eigen::Vector3d& x, const Points& y, const Points& n,
+                                               const Points& m) {
   double u0 = 0, u1 = 0, u2 = 0;
   const Eigen::Index ns = y.rows();
 #pragma omp simd reduction(+ : u0, u1, u2)
@@ -31,7 +32,8 @@ BICS_PAIR_KERNEL Eigen::Vector3d stresslet_sum(const Eigen::Vector3d& x, const P
     const double r0 = y(s, 0) - x[0], r1 = y(s, 1) - x[1], r2 = y(s, 2) - x[2];
     const double r2s = r0 * r0 + r1 * r1 + r2 * r2;
     const double ir2 = 1.0 / r2s, ir5 = ir2 * ir2 / std::sqrt(r2s);
-    const double c = -6.0 * (r0 * m(s, 0) + r1 * m(s, 1) + r2 * m(s, 2)) * (r0 * n(s, 0) + r1 * n(s, 1) + r2 * n(s, 2)) * ir5;
+    const double c =
+        -6.0 * (r0 * m(s, 0) + r1 * m(s, 1) + r2 * m(s, 2)) * (r0 * n(s, 0) + r1 * n(s, 1) + r2 * n(s, 2)) * ir5;
     u0 += c * r0;
     u1 += c * r1;
     u2 += c * r2;

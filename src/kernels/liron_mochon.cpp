@@ -52,7 +52,8 @@ Basis exponential_basis(double k, double x, double H) {
   b.v[0] = e1, b.d1[0] = -k * e1, b.d2[0] = k * k * e1, b.pr[0] = 0.0;
   b.v[1] = k * x * e1, b.d1[1] = k * (1.0 - k * x) * e1, b.d2[1] = k * k * (k * x - 2.0) * e1, b.pr[1] = 2.0 * k * e1;
   b.v[2] = e2, b.d1[2] = k * e2, b.d2[2] = k * k * e2, b.pr[2] = 0.0;
-  b.v[3] = k * eta * e2, b.d1[3] = -k * (1.0 - k * eta) * e2, b.d2[3] = k * k * (k * eta - 2.0) * e2, b.pr[3] = -2.0 * k * e2;
+  b.v[3] = k * eta * e2, b.d1[3] = -k * (1.0 - k * eta) * e2, b.d2[3] = k * k * (k * eta - 2.0) * e2,
+  b.pr[3] = -2.0 * k * e2;
   return b;
 }
 
@@ -64,7 +65,8 @@ Basis series_basis(double k, double x, double H) {
   b.v[0] = ch, b.d1[0] = k * sh, b.d2[0] = k * k * ch, b.pr[0] = 0.0;
   b.v[1] = shk, b.d1[1] = ch, b.d2[1] = k * sh, b.pr[1] = 0.0;
   b.v[2] = xi * shk, b.d1[2] = shk + xi * ch, b.d2[2] = 2.0 * ch + z * sh, b.pr[2] = 2.0 * shk;
-  b.v[3] = 3.0 * xi * xi * xi * f4(z), b.d1[3] = 3.0 * xi * shk, b.d2[3] = 3.0 * (shk + xi * ch), b.pr[3] = 6.0 * ch / (k * k);
+  b.v[3] = 3.0 * xi * xi * xi * f4(z), b.d1[3] = 3.0 * xi * shk, b.d2[3] = 3.0 * (shk + xi * ch),
+  b.pr[3] = 6.0 * ch / (k * k);
   return b;
 }
 
@@ -86,9 +88,9 @@ void exponential_solve(double k, double H, double v0, double v1, double d0, doub
   const double e = std::exp(-k * H), kH = k * H;
   Eigen::Matrix4d M;
   // rows: value and slope/k at x' = 0, value and slope/k at x' = H
-  M << 1.0, 0.0, e, kH * e,  //
+  M << 1.0, 0.0, e, kH * e,           //
       -1.0, 1.0, e, -(1.0 - kH) * e,  //
-      e, kH * e, 1.0, 0.0,  //
+      e, kH * e, 1.0, 0.0,            //
       -e, (1.0 - kH) * e, 1.0, -1.0;
   const Eigen::Vector4d rhs(v0, d0 / k, v1, d1 / k);
   const Eigen::Vector4d sol = M.fullPivLu().solve(rhs);

@@ -9,9 +9,8 @@
 namespace bics::kernels {
 
 double midplane_drag_expansion(const TwoWallKernel& G, double a) {
-  require(a > 0.0 && a < 0.5 * G.gap(),
-          "midplane_drag_expansion: the sphere radius must lie in (0, W/2) (got a = " + std::to_string(a) +
-              ", W = " + std::to_string(G.gap()) + ")");
+  require(a > 0.0 && a < 0.5 * G.gap(), "midplane_drag_expansion: the sphere radius must lie in (0, W/2) (got a = " +
+                                            std::to_string(a) + ", W = " + std::to_string(G.gap()) + ")");
   // Gauss-Legendre in cos(theta) times a uniform rule in phi, exact for spherical harmonics of
   // degree <= 7 on each sphere; the higher harmonics of G'_zz on the sphere fall off like (a/l)^8:
   // n = 6 changes 1/f by 3e-7 relative at a/l = 0.4, far below the (a/l)^6 remainder.

@@ -17,16 +17,18 @@ TwoWallKernel::TwoWallKernel(double gap) : W_(gap), exact_(std::make_unique<TwoW
 std::string TwoWallKernel::name() const {
   std::ostringstream s;
   s << "two walls at x = -" << 0.5 * W_ << ", +" << 0.5 * W_ << " (Liron-Mochon, ";
-  if (exact_) s << "exact quadrature)";
-  else s << "tabulated, tolerance " << table_->tol() << ")";
+  if (exact_)
+    s << "exact quadrature)";
+  else
+    s << "tabulated, tolerance " << table_->tol() << ")";
   return s.str();
 }
 
 namespace {
 void require_in_gap(double xt, double xs, double W) {
   if (std::abs(xt) > 0.5 * W || std::abs(xs) >= 0.5 * W)
-    throw Error("two-wall kernel: a point lies outside the gap |x| < W/2 = " + std::to_string(0.5 * W) + " (x = " +
-                std::to_string(std::abs(xt) > 0.5 * W ? xt : xs) +
+    throw Error("two-wall kernel: a point lies outside the gap |x| < W/2 = " + std::to_string(0.5 * W) +
+                " (x = " + std::to_string(std::abs(xt) > 0.5 * W ? xt : xs) +
                 "); keep every cell between the walls. After steps of a run this means that a cell crossed a wall: "
                 "the run went unstable (lower dt or use the adaptive integrator) or a cell was pushed into a wall");
 }
@@ -53,7 +55,8 @@ Eigen::Matrix3d TwoWallKernel::tensor(const Eigen::Vector3d& x, const Eigen::Vec
   return G;
 }
 
-std::array<Eigen::Matrix3d, 3> TwoWallKernel::stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x, bool regular) const {
+std::array<Eigen::Matrix3d, 3> TwoWallKernel::stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x,
+                                                     bool regular) const {
   const Eigen::Vector2d rho(y[1] - x[1], y[2] - x[2]);
   std::array<Eigen::Matrix3d, 3> T = assemble_stress(scalars(rho.norm(), y[0], x[0], true), rho);
   if (!regular) {
@@ -70,19 +73,24 @@ const char* event_name(bool exact) { return exact ? "KernelTwoWallExact" : "Kern
 
 void TwoWallKernel::stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return tensor(a, b, false); });
+  add_stokeslet_sums(x, y, q, u,
+                     [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return tensor(a, b, false); });
 }
 void TwoWallKernel::regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return tensor(a, b, true); });
+  add_stokeslet_sums(x, y, q, u,
+                     [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return tensor(a, b, true); });
 }
 void TwoWallKernel::stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return stress(ys, xt, false); });
+  add_stresslet_sums(x, y, n, m, u,
+                     [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return stress(ys, xt, false); });
 }
-void TwoWallKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+void TwoWallKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m,
+                                      Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return stress(ys, xt, true); });
+  add_stresslet_sums(x, y, n, m, u,
+                     [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return stress(ys, xt, true); });
 }
 
 void TwoWallKernel::image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
@@ -92,7 +100,8 @@ void TwoWallKernel::image_stokeslet(const Points& x, const Points& y, const Poin
   const int side[2] = {1, -1};
   add_blake_image_stokeslets(x, y, q, u, wall_x, side, 2);
 }
-void TwoWallKernel::image_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+void TwoWallKernel::image_stresslet(const Points& x, const Points& y, const Points& n, const Points& m,
+                                    Points& u) const {
   log::Scope scope(log::event("KernelTwoWallImages"));
   add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) {
     auto A = blake_stress(ys, xt, -0.5 * W_, 1, true);
@@ -108,17 +117,20 @@ Eigen::Matrix3d TwoWallKernel::smooth_tensor(const Eigen::Vector3d& x, const Eig
 
 void TwoWallKernel::smooth_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
-  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return smooth_tensor(a, b); });
+  add_stokeslet_sums(x, y, q, u,
+                     [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return smooth_tensor(a, b); });
 }
 std::array<Eigen::Matrix3d, 3> TwoWallKernel::smooth_stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x) const {
   const Eigen::Vector2d rho(y[1] - x[1], y[2] - x[2]);
   return assemble_stress(smooth_scalars(rho.norm(), y[0], x[0], true), rho);
 }
 
-void TwoWallKernel::smooth_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+void TwoWallKernel::smooth_stresslet(const Points& x, const Points& y, const Points& n, const Points& m,
+                                     Points& u) const {
   log::Scope scope(log::event(event_name(bool(exact_))));
   // stress at the source y of a force at the target x
-  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return smooth_stress(ys, xt); });
+  add_stresslet_sums(x, y, n, m, u,
+                     [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return smooth_stress(ys, xt); });
 }
 
 }  // namespace bics::kernels

@@ -53,7 +53,8 @@ PeriodicTwoWall::PeriodicTwoWall(const TwoWallKernel& base, double Ly, double Lz
     for (int j = 0; j < nz_; ++j) {
       const LatticeSums s = lattice_sums({ylo_ + i * h_, zlo_ + j * h_}, true);
       double* v = lattice_.data() + (std::size_t(i) * nz_ + j) * 6;
-      v[0] = s.f1.real(), v[1] = s.f1.imag(), v[2] = s.f2.real(), v[3] = s.f2.imag(), v[4] = s.f3.real(), v[5] = s.f3.imag();
+      v[0] = s.f1.real(), v[1] = s.f1.imag(), v[2] = s.f2.real(), v[3] = s.f2.imag(), v[4] = s.f3.real(),
+      v[5] = s.f3.imag();
     }
 }
 
@@ -75,11 +76,13 @@ PeriodicTwoWall::LatticeSums PeriodicTwoWall::lattice_sums(const Eigen::Vector2d
     s.f3 = -k * k * k * w * (2.0 / 15.0 + w2 * (8.0 / 189.0 + w2 * (6.0 / 675.0 + w2 * 16.0 / 10395.0)));
   } else {
     const Trig t = trig(w);
-    s = {k * t.cot - 1.0 / zeta, -k * k * t.csc2 + 1.0 / (zeta * zeta), 2.0 * k * k * k * t.csc2 * t.cot - 2.0 / (zeta * zeta * zeta)};
+    s = {k * t.cot - 1.0 / zeta, -k * k * t.csc2 + 1.0 / (zeta * zeta),
+         2.0 * k * k * k * t.csc2 * t.cot - 2.0 / (zeta * zeta * zeta)};
   }
   for (int m = 1; m < 10000; ++m) {
     const Trig a = trig(k * (zeta - cd(0, m * Ly_))), b = trig(k * (zeta + cd(0, m * Ly_)));
-    const cd t1 = k * (a.cot + b.cot), t2 = -k * k * (a.csc2 + b.csc2), t3 = 2.0 * k * k * k * (a.csc2 * a.cot + b.csc2 * b.cot);
+    const cd t1 = k * (a.cot + b.cot), t2 = -k * k * (a.csc2 + b.csc2),
+             t3 = 2.0 * k * k * k * (a.csc2 * a.cot + b.csc2 * b.cot);
     s.f1 += t1, s.f2 += t2, s.f3 += t3;
     if (std::abs(t1) < 1e-17 * k && std::abs(t2) < 1e-17 * k * k && std::abs(t3) < 1e-17 * k * k * k) break;
   }
@@ -129,7 +132,8 @@ namespace {
 // the images (m, n) != (0, 0) of the source within rho_c of the target (lateral offset rho)
 template <class F>
 void for_near_images(const Eigen::Vector2d& rho, double Ly, double Lz, double rho_c, F&& f) {
-  const int mmax = int(std::ceil((rho_c + std::abs(rho[0])) / Ly)), nmax = int(std::ceil((rho_c + std::abs(rho[1])) / Lz));
+  const int mmax = int(std::ceil((rho_c + std::abs(rho[0])) / Ly)),
+            nmax = int(std::ceil((rho_c + std::abs(rho[1])) / Lz));
   for (int m = -mmax; m <= mmax; ++m)
     for (int n = -nmax; n <= nmax; ++n) {
       if (m == 0 && n == 0) continue;
@@ -165,7 +169,8 @@ Eigen::Matrix3d PeriodicTwoWall::tensor(const Eigen::Vector3d& x, const Eigen::V
   return base_.tensor(x, y, regular) + periodic_part(x, y);
 }
 
-std::array<Eigen::Matrix3d, 3> PeriodicTwoWall::periodic_stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x) const {
+std::array<Eigen::Matrix3d, 3> PeriodicTwoWall::periodic_stress(const Eigen::Vector3d& y,
+                                                                const Eigen::Vector3d& x) const {
   // stress at y (heights and derivatives of the "target" of the kernel) of the images of a force at x
   const double H = base_.gap();
   const Eigen::Vector2d rho(y[1] - x[1], y[2] - x[2]);
@@ -206,7 +211,8 @@ std::array<Eigen::Matrix3d, 3> PeriodicTwoWall::periodic_stress(const Eigen::Vec
   return T;
 }
 
-std::array<Eigen::Matrix3d, 3> PeriodicTwoWall::stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x, bool regular) const {
+std::array<Eigen::Matrix3d, 3> PeriodicTwoWall::stress(const Eigen::Vector3d& y, const Eigen::Vector3d& x,
+                                                       bool regular) const {
   std::array<Eigen::Matrix3d, 3> T = base_.stress(y, x, regular);
   const std::array<Eigen::Matrix3d, 3> Tp = periodic_stress(y, x);
   for (int i = 0; i < 3; ++i) T[i] += Tp[i];
@@ -227,8 +233,9 @@ void PeriodicTwoWallKernel::enable_spectral_smooth(double tol) {
   o.tol = tol;
   const double d_box = 0.5 * std::min(Ly_, Lz_) - 2.6;
   o.min_image_distance = std::min(d_box, 2.2 * base_.gap());
-  require(d_box > 1.0, "numerics.wall_smooth = \"spectral\" needs a box whose shorter side exceeds 7.2 R "
-                                      "(cells of radius 1.3 and their images apart); use wall_smooth = \"table\"");
+  require(d_box > 1.0,
+          "numerics.wall_smooth = \"spectral\" needs a box whose shorter side exceeds 7.2 R "
+          "(cells of radius 1.3 and their images apart); use wall_smooth = \"table\"");
   spectral_ = std::make_unique<TwoWallSpectral>(base_.gap(), Ly_, Lz_, o);
   sum_ = std::make_unique<TwoWallSpectralSum>(*spectral_, tol);
 }
@@ -245,11 +252,13 @@ Eigen::Vector3d PeriodicTwoWallKernel::lattice_shift(const Eigen::Vector3d& d) c
 
 void PeriodicTwoWallKernel::stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event("KernelTwoWallPeriodic"));
-  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, false); });
+  add_stokeslet_sums(x, y, q, u,
+                     [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, false); });
 }
 void PeriodicTwoWallKernel::regular_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   log::Scope scope(log::event("KernelTwoWallPeriodic"));
-  add_stokeslet_sums(x, y, q, u, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, true); });
+  add_stokeslet_sums(x, y, q, u,
+                     [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return per_.tensor(a, b, true); });
 }
 void PeriodicTwoWallKernel::image_stokeslet(const Points& x, const Points& y, const Points& q, Points& u) const {
   base_.image_stokeslet(x, y, q, u);
@@ -260,18 +269,24 @@ void PeriodicTwoWallKernel::smooth_stokeslet(const Points& x, const Points& y, c
     return Eigen::Matrix3d(base_.smooth_tensor(a, b) + per_.periodic_part(a, b));
   });
 }
-void PeriodicTwoWallKernel::stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+void PeriodicTwoWallKernel::stresslet(const Points& x, const Points& y, const Points& n, const Points& m,
+                                      Points& u) const {
   log::Scope scope(log::event("KernelTwoWallPeriodic"));
-  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return per_.stress(ys, xt, false); });
+  add_stresslet_sums(x, y, n, m, u,
+                     [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return per_.stress(ys, xt, false); });
 }
-void PeriodicTwoWallKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+void PeriodicTwoWallKernel::regular_stresslet(const Points& x, const Points& y, const Points& n, const Points& m,
+                                              Points& u) const {
   log::Scope scope(log::event("KernelTwoWallPeriodic"));
-  add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return per_.stress(ys, xt, true); });
+  add_stresslet_sums(x, y, n, m, u,
+                     [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) { return per_.stress(ys, xt, true); });
 }
-void PeriodicTwoWallKernel::image_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+void PeriodicTwoWallKernel::image_stresslet(const Points& x, const Points& y, const Points& n, const Points& m,
+                                            Points& u) const {
   base_.image_stresslet(x, y, n, m, u);
 }
-void PeriodicTwoWallKernel::smooth_stresslet(const Points& x, const Points& y, const Points& n, const Points& m, Points& u) const {
+void PeriodicTwoWallKernel::smooth_stresslet(const Points& x, const Points& y, const Points& n, const Points& m,
+                                             Points& u) const {
   log::Scope scope(log::event("KernelTwoWallPeriodic"));
   add_stresslet_sums(x, y, n, m, u, [&](const Eigen::Vector3d& ys, const Eigen::Vector3d& xt) {
     std::array<Eigen::Matrix3d, 3> T = base_.smooth_stress(ys, xt);

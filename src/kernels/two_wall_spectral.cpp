@@ -41,7 +41,8 @@ TwoWallSpectral::Mode transform(const Nodes& nd, double delta, const Sym& sym) {
   for (std::size_t j = 0; j < nd.kn.size(); ++j) {
     const TwoWallSpectral::Mode p = sym(nd.kn[j], nd.q[j]);
     if (j == 0) {
-      m.nn += nd.w[0] * p.nn, m.nk += nd.w[0] * p.nk, m.kn += nd.w[0] * p.kn, m.kk += nd.w[0] * p.kk, m.tt += nd.w[0] * p.tt;
+      m.nn += nd.w[0] * p.nn, m.nk += nd.w[0] * p.nk, m.kn += nd.w[0] * p.kn, m.kk += nd.w[0] * p.kk,
+          m.tt += nd.w[0] * p.tt;
     } else {
       const TwoWallSpectral::Mode r = sym(-nd.kn[j], nd.q[j]);
       const cd ep = nd.w[j] * e, em = nd.w[j] * std::conj(e);

@@ -193,7 +193,8 @@ TwoWallSpectralSum::Field TwoWallSpectralSum::spread(const Points& y, const Poin
       for (int a = 0; a < nx_; ++a) {
         cd ux = 0, uy = 0, uz = 0;
         for (int b = 0; b < nx_; ++b) {
-          ux += nn0_[a * nx_ + b] * F[3 * b], uy += tt0_[a * nx_ + b] * F[3 * b + 1], uz += tt0_[a * nx_ + b] * F[3 * b + 2];
+          ux += nn0_[a * nx_ + b] * F[3 * b], uy += tt0_[a * nx_ + b] * F[3 * b + 1],
+              uz += tt0_[a * nx_ + b] * F[3 * b + 2];
         }
         U[3 * a] = ux, U[3 * a + 1] = uy, U[3 * a + 2] = uz;
       }

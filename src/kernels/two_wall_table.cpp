@@ -204,7 +204,8 @@ void TwoWallTable::build(MPI_Comm comm) {
     std::vector<double> c(std::size_t(ns_) * nt_ * (hi - lo) * 7);
     for (int is = 0; is < ns_; ++is)
       for (int it = 0; it < nt_; ++it)
-        std::copy(tab.begin() + ((std::size_t(is) * nt_ + it) * nr_ + lo) * 7, tab.begin() + ((std::size_t(is) * nt_ + it) * nr_ + hi) * 7,
+        std::copy(tab.begin() + ((std::size_t(is) * nt_ + it) * nr_ + lo) * 7,
+                  tab.begin() + ((std::size_t(is) * nt_ + it) * nr_ + hi) * 7,
                   c.begin() + ((std::size_t(is) * nt_ + it) * (hi - lo)) * 7);
     tab = std::move(c);
   };
@@ -268,7 +269,8 @@ void TwoWallTable::far_stencils() {
   };
   auto group_error = [](const auto& a, const auto& b, const auto& ref) {
     double d = 0, m = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i])), m = std::max(m, std::abs(ref[i]));
+    for (std::size_t i = 0; i < a.size(); ++i)
+      d = std::max(d, std::abs(a[i] - b[i])), m = std::max(m, std::abs(ref[i]));
     return m > 0 ? d / m : 0.0;
   };
   std::vector<char> pass4(nbins, 1), pass6(nbins, 1);
@@ -317,15 +319,24 @@ WallScalars TwoWallTable::interpolate(const std::vector<double>& table, int r_lo
   double v[7] = {0}, vr[7] = {0}, vt[7] = {0};
   const double* origin = table.data() + ((std::size_t(s0) * nt_ + t0) * nrt + r0) * 7;
   const std::size_t sstride = std::size_t(nt_) * nrt * 7, tstride = std::size_t(nrt) * 7;
-  if (n == 4 && derivatives) contract<4, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
-  else if (n == 4) contract<4, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
-  else if (n == 6 && derivatives) contract<6, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
-  else if (n == 6) contract<6, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
-  else if (n == 8 && derivatives) contract<8, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
-  else if (n == 8) contract<8, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
-  else if (n == 10 && derivatives) contract<10, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
-  else if (n == 10) contract<10, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
-  else throw Error("two-wall table: no interpolation stencil of " + std::to_string(n) + " nodes");
+  if (n == 4 && derivatives)
+    contract<4, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 4)
+    contract<4, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 6 && derivatives)
+    contract<6, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 6)
+    contract<6, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 8 && derivatives)
+    contract<8, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 8)
+    contract<8, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 10 && derivatives)
+    contract<10, true>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else if (n == 10)
+    contract<10, false>(origin, sstride, tstride, wr, dwr, wt, dwt, ws, v, vr, vt);
+  else
+    throw Error("two-wall table: no interpolation stencil of " + std::to_string(n) + " nodes");
   WallScalars s;
   for (int i = 0; i < 5; ++i) {
     s.g[i] = v[i];
@@ -395,8 +406,8 @@ bool TwoWallTable::read_cache(const std::string& file) {
   if (f < 0) return false;
   bool ok = false;
   const auto h = util::h5::read_doubles(f, "header");
-  if (h && h->size() == 9 && (*h)[0] == kFormat && (*h)[1] == W_ && (*h)[2] == tol_ && (*h)[3] == nr_ && (*h)[4] == nt_ &&
-      (*h)[5] == ns_ && (*h)[6] == hr_ && (*h)[7] == rho_far_ && (*h)[8] == sten_) {
+  if (h && h->size() == 9 && (*h)[0] == kFormat && (*h)[1] == W_ && (*h)[2] == tol_ && (*h)[3] == nr_ &&
+      (*h)[4] == nt_ && (*h)[5] == ns_ && (*h)[6] == hr_ && (*h)[7] == rho_far_ && (*h)[8] == sten_) {
     const std::size_t nn = std::size_t(nt_) * ns_ * 7 * nr_near_, nf = std::size_t(nt_) * ns_ * 7 * (nr_ - r0_far_);
     const auto d = util::h5::read_doubles(f, "remainder");
     if (d && d->size() == nn + nf) {
@@ -418,7 +429,8 @@ void TwoWallTable::write_cache(const std::string& file) const {
   const double h[9] = {kFormat, W_, tol_, double(nr_), double(nt_), double(ns_), hr_, rho_far_, double(sten_)};
   std::vector<double> both(data_);
   both.insert(both.end(), far_.begin(), far_.end());
-  const bool ok = util::h5::write_doubles(f, "header", h, 9) && util::h5::write_doubles(f, "remainder", both.data(), both.size());
+  const bool ok =
+      util::h5::write_doubles(f, "header", h, 9) && util::h5::write_doubles(f, "remainder", both.data(), both.size());
   H5Fclose(f);
   if (!ok) {
     std::filesystem::remove(tmp);

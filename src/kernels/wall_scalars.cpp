@@ -79,7 +79,8 @@ std::array<Eigen::Matrix3d, 3> assemble_stress(const WallScalars& s, const Eigen
 
 WallScalars stokeslet_scalars(double rho, double xt, double xs) {
   WallScalars w;
-  const double s = xt - xs, r2 = rho * rho + s * s, r = std::sqrt(r2), i1 = 1.0 / r, i3 = i1 * i1 * i1, i5 = i3 * i1 * i1;
+  const double s = xt - xs, r2 = rho * rho + s * s, r = std::sqrt(r2), i1 = 1.0 / r, i3 = i1 * i1 * i1,
+               i5 = i3 * i1 * i1;
   w.g[0] = i1 + s * s * i3;
   w.g[1] = w.g[2] = rho * s * i3;
   w.g[3] = i1;

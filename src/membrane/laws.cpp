@@ -19,10 +19,13 @@ std::string fmt(double v) {
 
 void HyperelasticLaw::add_load(const Surface& x, const Surface& X, GridVector& f) const {
   const sh::ShTransform& tr = x.transform();
-  require(tr.order() == X.transform().order(),
-          "membrane law: current and reference surfaces must share one grid");
-  const GridField& E = x.E(); const GridField& F = x.F(); const GridField& G = x.G();
-  const GridField& E0 = X.E(); const GridField& F0 = X.F(); const GridField& G0 = X.G();
+  require(tr.order() == X.transform().order(), "membrane law: current and reference surfaces must share one grid");
+  const GridField& E = x.E();
+  const GridField& F = x.F();
+  const GridField& G = x.G();
+  const GridField& E0 = X.E();
+  const GridField& F0 = X.F();
+  const GridField& G0 = X.G();
   const GridField det = E * G - F * F, det0 = E0 * G0 - F0 * F0;
   const GridField W = det.sqrt();
   const int nlat = tr.grid().nlat(), nlon = tr.grid().nlon();
@@ -63,7 +66,9 @@ SkalakLaw::SkalakLaw(double Gs, double C) : Gs_(Gs), C_(C) {
   require(Gs > 0.0, "Skalak law: the shear modulus G_s must be positive (got " + fmt(Gs) + ")");
   require(C > -0.5, "Skalak law: the area-dilation ratio C must exceed -1/2 for a stable law (got " + fmt(C) + ")");
 }
-std::string SkalakLaw::describe() const { return "Skalak shear/area elasticity: G_s = " + fmt(Gs_) + ", C = " + fmt(C_); }
+std::string SkalakLaw::describe() const {
+  return "Skalak shear/area elasticity: G_s = " + fmt(Gs_) + ", C = " + fmt(C_);
+}
 double SkalakLaw::W(double I1, double I2) const { return 0.25 * Gs_ * (I1 * I1 + 2.0 * I1 - 2.0 * I2 + C_ * I2 * I2); }
 double SkalakLaw::W1(double I1, double) const { return 0.5 * Gs_ * (I1 + 1.0); }
 double SkalakLaw::W2(double, double I2) const { return 0.5 * Gs_ * (C_ * I2 - 1.0); }

@@ -49,7 +49,8 @@ double Membrane::energy(const sh::ShVector& x) const {
 
 std::string Membrane::describe() const {
   if (laws_.empty()) return "membrane: no elastic law (load zero)\n";
-  std::string out = "membrane laws (p = " + std::to_string(p_) + ", evaluated at q = " + std::to_string(tq_.order()) + "):\n";
+  std::string out =
+      "membrane laws (p = " + std::to_string(p_) + ", evaluated at q = " + std::to_string(tq_.order()) + "):\n";
   for (const auto& law : laws_) out += "  " + law->describe() + "\n";
   return out;
 }

@@ -57,9 +57,8 @@ Points NearField::evaluate(const Points& targets, Smooth&& smooth, OnSurface&& o
     log::Scope scope(log::event("QuadNearSingular"));
     const int i = int(nearest) / g.nlon(), k = int(nearest) % g.nlon();
     const surface::ClosestPoint cp = surface::closest_point(x_, xt, g.theta(i), g.phi(k), &x_rot_);
-    require(cp.distance > -1e-10,
-            "a target lies inside another cell (signed distance " + std::to_string(cp.distance) +
-                "): cells overlap; reduce dt or check the initial positions");
+    require(cp.distance > -1e-10, "a target lies inside another cell (signed distance " + std::to_string(cp.distance) +
+                                      "): cells overlap; reduce dt or check the initial positions");
     double s[n_off + 1];
     Eigen::Vector3d v[n_off + 1];
     s[0] = 0.0;
@@ -89,7 +88,8 @@ Points NearField::double_layer(const sh::ShVector& uc, const Points& targets) co
       [&](const surface::ClosestPoint& cp) {
         std::vector<double> u0;
         sh::evaluate({&uc[0], &uc[1], &uc[2]}, cp.theta, cp.phi, u0);
-        return Eigen::Vector3d(sq_.double_layer_at(x_, N_, uc, cp.theta, cp.phi) + 0.5 * Eigen::Vector3d(u0[0], u0[1], u0[2]));
+        return Eigen::Vector3d(sq_.double_layer_at(x_, N_, uc, cp.theta, cp.phi) +
+                               0.5 * Eigen::Vector3d(u0[0], u0[1], u0[2]));
       });
 }
 

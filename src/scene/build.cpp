@@ -8,9 +8,12 @@ namespace bics::scene {
 
 RunModel build(const Scene& s, MPI_Comm comm) {
   RunModel m;
-  if (s.walls == "none") m.kernel = std::make_unique<kernels::FreeSpaceKernel>();
-  else if (s.walls == "one") m.kernel = std::make_unique<kernels::BlakeKernel>(s.wall, 1);
-  else if (s.numerics.kernel == "exact") m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap);
+  if (s.walls == "none")
+    m.kernel = std::make_unique<kernels::FreeSpaceKernel>();
+  else if (s.walls == "one")
+    m.kernel = std::make_unique<kernels::BlakeKernel>(s.wall, 1);
+  else if (s.numerics.kernel == "exact")
+    m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap);
   else {
     kernels::TwoWallTable::Options o;
     o.tol = s.numerics.kernel_tol;
@@ -20,8 +23,8 @@ RunModel build(const Scene& s, MPI_Comm comm) {
       auto k = std::make_unique<kernels::PeriodicTwoWallKernel>(s.gap, o, s.box_y, s.box_z);
       if (s.numerics.wall_smooth == "spectral") k->enable_spectral_smooth(s.numerics.kernel_tol);
       m.kernel = std::move(k);
-    }
-    else m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap, o);
+    } else
+      m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap, o);
   }
   const int p = s.numerics.p, q = s.numerics.upsample * p;
   solver::Discretization d;
@@ -55,9 +58,12 @@ RunModel build(const Scene& s, MPI_Comm comm) {
         spec.normal_motion = true;
       } else {
         const double Gs = s.shear_rate / c.Ca;  // Ca = mu gamma_dot R/G_s with mu = R = 1
-        if (c.law == "skalak") spec.membrane->add(std::make_unique<membrane::SkalakLaw>(Gs, c.C));
-        else spec.membrane->add(std::make_unique<membrane::NeoHookeanLaw>(Gs));
-        if (c.bending > 0) spec.membrane->add(std::make_unique<membrane::HelfrichLaw>(c.bending * Gs, c.spontaneous_curvature));
+        if (c.law == "skalak")
+          spec.membrane->add(std::make_unique<membrane::SkalakLaw>(Gs, c.C));
+        else
+          spec.membrane->add(std::make_unique<membrane::NeoHookeanLaw>(Gs));
+        if (c.bending > 0)
+          spec.membrane->add(std::make_unique<membrane::HelfrichLaw>(c.bending * Gs, c.spontaneous_curvature));
       }
     }
     cells.push_back(std::move(spec));
@@ -71,15 +77,16 @@ solver::SimulationOptions simulation_options(const Scene& s) {
   solver::SimulationOptions o;
   o.dt = s.numerics.dt;
   o.volume_correction_above = s.numerics.volume_correction;
-  if (s.numerics.integrator == "heun") o.stepper = solver::SimulationOptions::Stepper::Heun2;
-  else if (s.numerics.integrator == "rk4") o.stepper = solver::SimulationOptions::Stepper::Classic4;
+  if (s.numerics.integrator == "heun")
+    o.stepper = solver::SimulationOptions::Stepper::Heun2;
+  else if (s.numerics.integrator == "rk4")
+    o.stepper = solver::SimulationOptions::Stepper::Classic4;
   else if (s.numerics.semi_implicit()) {
     o.stepper = solver::SimulationOptions::Stepper::SemiImplicit;
     o.semi.order = s.numerics.integrator == "ros2" ? 2 : 1;
     o.semi.precondition_every = s.numerics.precondition_every;
     o.semi.gmres_rtol = s.numerics.gmres_rtol;
-  }
-  else {
+  } else {
     o.stepper = solver::SimulationOptions::Stepper::Adaptive23;
     o.adaptive.rtol = s.numerics.tolerance;
     o.adaptive.atol = 1e-3 * s.numerics.tolerance;

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <utility>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include "bics/membrane/shen2018.hpp"
 #include "bics/sh/transform.hpp"
@@ -59,7 +59,8 @@ class Reader {
       std::string msg = "unknown key '" + key + "'";
       if (key == "Ca_seed" && std::find(allowed.begin(), allowed.end(), "Ca_shen2018") != allowed.end())
         msg += "; it is now called Ca_shen2018 (the capillary number of Shen et al. 2018): rename it";
-      else if (bd <= 3) msg += "; did you mean '" + best + "'?";
+      else if (bd <= 3)
+        msg += "; did you mean '" + best + "'?";
       else {
         msg += "; the keys of " + section_ + " are:";
         for (const auto& a : allowed) msg += " " + a;
@@ -82,11 +83,15 @@ class Reader {
     const toml::node* n = t_.get(key);
     if (!n) return def;
     double v;
-    if (auto d = n->value_exact<double>()) v = *d;
-    else if (auto i = n->value_exact<int64_t>()) v = double(*i);
-    else fail(key, "expected a number, got " + type_name(*n));
+    if (auto d = n->value_exact<double>())
+      v = *d;
+    else if (auto i = n->value_exact<int64_t>())
+      v = double(*i);
+    else
+      fail(key, "expected a number, got " + type_name(*n));
     if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
-      fail(key, "value " + fmt(v) + " is out of range; use a value in " + (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]");
+      fail(key, "value " + fmt(v) + " is out of range; use a value in " + (lo_open ? "(" : "[") + fmt(lo) + ", " +
+                    fmt(hi) + "]");
     return v;
   }
   int integer(const std::string& key, int def, int lo, int hi) const {
@@ -94,7 +99,9 @@ class Reader {
     if (!n) return def;
     auto i = n->value_exact<int64_t>();
     if (!i) fail(key, "expected a whole number, got " + type_name(*n));
-    if (*i < lo || *i > hi) fail(key, "value " + std::to_string(*i) + " is out of range; use " + std::to_string(lo) + " ... " + std::to_string(hi));
+    if (*i < lo || *i > hi)
+      fail(key, "value " + std::to_string(*i) + " is out of range; use " + std::to_string(lo) + " ... " +
+                    std::to_string(hi));
     return int(*i);
   }
   bool boolean(const std::string& key, bool def) const {
@@ -130,9 +137,12 @@ class Reader {
     if (!a || a->size() != count) fail(key, "expected an array of " + std::to_string(count) + " numbers");
     std::vector<double> out;
     for (const auto& e : *a) {
-      if (auto d = e.value_exact<double>()) out.push_back(*d);
-      else if (auto i = e.value_exact<int64_t>()) out.push_back(double(*i));
-      else fail(key, "expected an array of " + std::to_string(count) + " numbers");
+      if (auto d = e.value_exact<double>())
+        out.push_back(*d);
+      else if (auto i = e.value_exact<int64_t>())
+        out.push_back(double(*i));
+      else
+        fail(key, "expected an array of " + std::to_string(count) + " numbers");
     }
     return out;
   }
@@ -140,13 +150,20 @@ class Reader {
  private:
   static std::string type_name(const toml::node& n) {
     switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "another type";
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a number";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "another type";
     }
   }
   const toml::table& t_;
@@ -159,7 +176,8 @@ const toml::table& sub_table(const toml::table& root, const std::string& name, c
   const toml::node* n = root.get(name);
   if (!n) return empty;
   if (!n->is_table())
-    throw Error(file + ":" + std::to_string(n->source().begin.line) + ": " + name + ": expected a table [" + name + "]");
+    throw Error(file + ":" + std::to_string(n->source().begin.line) + ": " + name + ": expected a table [" + name +
+                "]");
   return *n->as_table();
 }
 
@@ -223,8 +241,9 @@ void place_randomly(const toml::table& root, const std::string& name, Scene& s) 
     cc.center = Eigen::Vector3d(plane, c[0], c[1]);
     s.cells.push_back(cc);
   }
-  s.placement = "random: " + std::to_string(count) + " cells, seed " + std::to_string(seed) + ", area fraction " + fmt(phi) +
-                (periodic ? " (in the periodic box" : " (a square of side " + fmt(Ly)) + " in y, z at x = " + fmt(plane) + ")";
+  s.placement = "random: " + std::to_string(count) + " cells, seed " + std::to_string(seed) + ", area fraction " +
+                fmt(phi) + (periodic ? " (in the periodic box" : " (a square of side " + fmt(Ly)) +
+                " in y, z at x = " + fmt(plane) + ")";
 }
 
 void validate_geometry(const Scene& s) {
@@ -232,7 +251,9 @@ void validate_geometry(const Scene& s) {
   sh::ShTransform tr(p);
   std::vector<sh::ShVector> shapes;
   std::vector<Eigen::AlignedBox3d> boxes;
-  auto where = [&](std::size_t i) { return s.file + ":" + std::to_string(s.cells[i].line) + ": [[cell]] " + std::to_string(i + 1); };
+  auto where = [&](std::size_t i) {
+    return s.file + ":" + std::to_string(s.cells[i].line) + ": [[cell]] " + std::to_string(i + 1);
+  };
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
     shapes.push_back(initial_shape(s.cells[i], p));
     const surface::Surface sf(tr, shapes.back());
@@ -246,8 +267,9 @@ void validate_geometry(const Scene& s) {
       const double lo = surface::extreme_coordinate(shapes.back(), 0, -1, 2 * p);
       const double hi = s.walls == "two" ? surface::extreme_coordinate(shapes.back(), 0, 1, 2 * p) : 0.0;
       if (s.walls == "one" && lo < s.wall + c)
-        throw Error(where(i) + ": the cell reaches x = " + fmt(lo) + ", closer than " + fmt(c) + " R to the wall at x = " +
-                    fmt(s.wall) + " or beyond it; move its center to x >= " + fmt(s.cells[i].center.x() + s.wall + c - lo));
+        throw Error(where(i) + ": the cell reaches x = " + fmt(lo) + ", closer than " + fmt(c) +
+                    " R to the wall at x = " + fmt(s.wall) +
+                    " or beyond it; move its center to x >= " + fmt(s.cells[i].center.x() + s.wall + c - lo));
       if (s.walls == "two" && (lo < -0.5 * s.gap + c || hi > 0.5 * s.gap - c))
         throw Error(where(i) + ": the cell spans x = " + fmt(lo) + " ... " + fmt(hi) + ", closer than " + fmt(c) +
                     " R to a wall (walls at +-" + fmt(0.5 * s.gap) +
@@ -255,7 +277,8 @@ void validate_geometry(const Scene& s) {
     }
     if (s.lateral == "periodic" && (b.sizes().y() >= s.box_y || b.sizes().z() >= s.box_z))
       throw Error(where(i) + ": the cell (extent " + fmt(b.sizes().y()) + " x " + fmt(b.sizes().z()) +
-                  " in y, z) does not fit in the periodic box " + fmt(s.box_y) + " x " + fmt(s.box_z) + "; enlarge [domain] box");
+                  " in y, z) does not fit in the periodic box " + fmt(s.box_y) + " x " + fmt(s.box_z) +
+                  "; enlarge [domain] box");
   }
   // overlaps: one cell reaching into another (a negative smallest signed distance); in a
   // periodic box cell i is first moved by the lattice vector that brings it nearest to cell j
@@ -274,10 +297,12 @@ void validate_geometry(const Scene& s) {
       if (!bi.intersects(bj)) continue;
       const double d = surface::min_signed_distance(shapes[i], shapes[j], tr.order(), -shift);
       if (d < kMinClearance)
-        throw Error(where(i) + (d < 0 ? ": the cell overlaps cell " : ": the cell comes closer than " + fmt(kMinClearance) +
-                                                                         " R (" + fmt(d) + " R) to cell ") +
+        throw Error(where(i) +
+                    (d < 0 ? ": the cell overlaps cell "
+                           : ": the cell comes closer than " + fmt(kMinClearance) + " R (" + fmt(d) + " R) to cell ") +
                     std::to_string(j + 1) + " (line " + std::to_string(s.cells[j].line) + ")" +
-                    (shift.squaredNorm() > 0 ? " across the periodic box boundary" : "") + "; move the centers further apart");
+                    (shift.squaredNorm() > 0 ? " across the periodic box boundary" : "") +
+                    "; move the centers further apart");
     }
 }
 
@@ -288,11 +313,13 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   try {
     root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
-    throw Error(name + ":" + std::to_string(e.source().begin.line) + ": not valid TOML: " + std::string(e.description()));
+    throw Error(name + ":" + std::to_string(e.source().begin.line) +
+                ": not valid TOML: " + std::string(e.description()));
   }
   Scene s;
   s.file = name;
-  const Reader top(root, name, "scene", {"domain", "flow", "cell", "numerics", "output", "units", "placement"}, 1);  // unknown tables
+  const Reader top(root, name, "scene", {"domain", "flow", "cell", "numerics", "output", "units", "placement"},
+                   1);  // unknown tables
 
   // units first: in the physical system lengths are in um, times in s, the shear rate in 1/s,
   // moduli and tensions in uN/m, bending moduli in J; everything is converted to R, 1/shear_rate, mu
@@ -301,17 +328,20 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   const bool physical = s.units.system == "physical";
   if (physical) {
     if (!units.has("radius")) units.fail("radius", "physical units need the cell radius R in um, e.g. radius = 3.91");
-    if (!units.has("viscosity")) units.fail("viscosity", "physical units need the fluid viscosity in mPa s, e.g. viscosity = 1.2");
+    if (!units.has("viscosity"))
+      units.fail("viscosity", "physical units need the fluid viscosity in mPa s, e.g. viscosity = 1.2");
     s.units.radius_um = units.number("radius", 1.0, 0.0, 1e6, true);
     s.units.viscosity_mPas = units.number("viscosity", 1.0, 0.0, 1e9, true);
     // values in the wrong unit: no liquid is thinner than about 0.2 mPa s (water 0.9, plasma 1.2),
     // and no cell smaller than a tenth of a micrometre
     if (s.units.viscosity_mPas < 0.1)
-      units.fail("viscosity", fmt(s.units.viscosity_mPas) + " mPa s is thinner than any liquid; it looks like a value in Pa s (" +
+      units.fail("viscosity", fmt(s.units.viscosity_mPas) +
+                                  " mPa s is thinner than any liquid; it looks like a value in Pa s (" +
                                   fmt(s.units.viscosity_mPas) + " Pa s = " + fmt(1e3 * s.units.viscosity_mPas) +
                                   " mPa s): give the viscosity in mPa s");
     if (s.units.radius_um < 0.1)
-      units.fail("radius", fmt(s.units.radius_um) + " um is smaller than any cell; it looks like a value in m or mm: give R in um");
+      units.fail("radius", fmt(s.units.radius_um) +
+                               " um is smaller than any cell; it looks like a value in m or mm: give R in um");
   } else {
     for (const char* k : {"radius", "viscosity"})
       if (units.has(k)) units.fail(k, "applies to system = \"physical\" only");
@@ -339,16 +369,18 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   const Reader flow(sub_table(root, "flow", name), name, "[flow]", {"shear_rate"}, 1);
   s.shear_rate = flow.number("shear_rate", 1.0, 0.0, 1e6, true);
   if (physical) {
-    if (!flow.has("shear_rate")) flow.fail("shear_rate", "physical units need the shear rate in 1/s, e.g. shear_rate = 100");
+    if (!flow.has("shear_rate"))
+      flow.fail("shear_rate", "physical units need the shear rate in 1/s, e.g. shear_rate = 100");
     s.units.shear_rate_per_s = s.shear_rate;
     s.shear_rate = 1.0;  // the time unit is 1/shear_rate
   }
   const double T = physical ? s.units.shear_rate_per_s : 1.0;  // times given in s: t gamma_dot
 
-  const Reader num(sub_table(root, "numerics", name), name, "[numerics]",
-                   {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular", "kernel",
-                    "kernel_tol", "kernel_cache", "wall_order", "wall_smooth", "pair_cutoff", "precondition_every", "volume_correction"},
-                   1);
+  const Reader num(
+      sub_table(root, "numerics", name), name, "[numerics]",
+      {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular", "kernel", "kernel_tol",
+       "kernel_cache", "wall_order", "wall_smooth", "pair_cutoff", "precondition_every", "volume_correction"},
+      1);
   s.numerics.p = num.integer("p", 12, 4, 64);
   s.numerics.upsample = num.integer("upsample", 2, 1, 4);
   if (s.numerics.p * s.numerics.upsample > 128)
@@ -377,24 +409,30 @@ Scene parse_scene(const std::string& text, const std::string& name) {
                                  : "table";
   else if (s.numerics.wall_smooth == "spectral") {
     if (s.walls != "two" || s.lateral != "periodic")
-      num.fail("wall_smooth", "the spectral smooth part is for the periodic box between two walls ([domain] walls = \"two\", "
-                              "lateral = \"periodic\"); remove the key");
-    if (s.numerics.kernel == "exact") num.fail("wall_smooth", "applies to the fast kernel; remove kernel = \"exact\" or this key");
+      num.fail("wall_smooth",
+               "the spectral smooth part is for the periodic box between two walls ([domain] walls = \"two\", "
+               "lateral = \"periodic\"); remove the key");
+    if (s.numerics.kernel == "exact")
+      num.fail("wall_smooth", "applies to the fast kernel; remove kernel = \"exact\" or this key");
     if (0.5 * std::min(s.box_y, s.box_z) - 2.6 <= 1.0)
-      num.fail("wall_smooth", "needs a box whose shorter side exceeds 7.2 R (cells and their images apart); use \"table\"");
+      num.fail("wall_smooth",
+               "needs a box whose shorter side exceeds 7.2 R (cells and their images apart); use \"table\"");
   }
   s.numerics.precondition_every = num.integer("precondition_every", 20, 0, 1000000);
   s.numerics.volume_correction = num.number("volume_correction", 0.0, 0.0, 1e-2);
   if (num.has("precondition_every") && !s.numerics.semi_implicit())
-    num.fail("precondition_every", "applies to the semi-implicit integrators only (integrator = \"semi-implicit\" or \"ros2\")");
-  if (s.walls != "two" && (num.has("kernel") || num.has("kernel_tol") || num.has("kernel_cache") || num.has("wall_order")))
-    num.fail(num.has("kernel")       ? "kernel"
-             : num.has("kernel_tol") ? "kernel_tol"
+    num.fail("precondition_every",
+             "applies to the semi-implicit integrators only (integrator = \"semi-implicit\" or \"ros2\")");
+  if (s.walls != "two" &&
+      (num.has("kernel") || num.has("kernel_tol") || num.has("kernel_cache") || num.has("wall_order")))
+    num.fail(num.has("kernel")         ? "kernel"
+             : num.has("kernel_tol")   ? "kernel_tol"
              : num.has("kernel_cache") ? "kernel_cache"
                                        : "wall_order",
              "applies to the two-wall kernel only ([domain] walls = \"two\")");
 
-  const Reader out(sub_table(root, "output", name), name, "[output]", {"every", "checkpoint_every", "checkpoints_kept", "surfaces", "surfaces_every", "units"}, 1);
+  const Reader out(sub_table(root, "output", name), name, "[output]",
+                   {"every", "checkpoint_every", "checkpoints_kept", "surfaces", "surfaces_every", "units"}, 1);
   s.output.every = out.number("every", 0.1 / T, 0.0, 1e7 / T, true) * T;
   s.output.checkpoint_every = out.number("checkpoint_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
   s.output.checkpoints_kept = out.integer("checkpoints_kept", 2, 0, 1000000);
@@ -402,17 +440,20 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.output.surfaces_every = out.number("surfaces_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
   s.output.units = out.choice("units", "reduced", {"reduced", "physical"});
   if (s.output.units == "physical" && s.units.system != "physical")
-    out.fail("units", "\"physical\" needs the scene in physical units, a [units] table with system = \"physical\" (radius_um, "
-                      "viscosity_mPas, shear_rate_per_s: docs/user-guide.md); or leave it out for output in R and 1/shear_rate");
+    out.fail("units",
+             "\"physical\" needs the scene in physical units, a [units] table with system = \"physical\" (radius_um, "
+             "viscosity_mPas, shear_rate_per_s: docs/user-guide.md); or leave it out for output in R and 1/shear_rate");
 
   // cells
   const toml::node* cn = root.get("cell");
   if (!cn) throw Error(name + ":1: no [[cell]] given; a scene needs at least one cell (see docs/user-guide.md)");
   const toml::array* cells = cn->as_array();
-  if (!cells) throw Error(name + ":" + std::to_string(cn->source().begin.line) + ": cell: write cells as [[cell]] tables");
+  if (!cells)
+    throw Error(name + ":" + std::to_string(cn->source().begin.line) + ": cell: write cells as [[cell]] tables");
   for (const auto& node : *cells) {
     const toml::table* ct = node.as_table();
-    if (!ct) throw Error(name + ":" + std::to_string(node.source().begin.line) + ": cell: write cells as [[cell]] tables");
+    if (!ct)
+      throw Error(name + ":" + std::to_string(node.source().begin.line) + ": cell: write cells as [[cell]] tables");
     const int line = int(ct->source().begin.line);
     const Reader c(*ct, name, "[[cell]]",
                    {"model", "reduced_volume", "law", "Ca", "C", "Ca_shen2018", "kappa_alpha_over_kappa_s", "bending",
@@ -424,29 +465,38 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     if (!c.has("model")) c.fail("model", "each cell needs a model: \"capsule\", \"rbc\", \"drop\" or \"rigid\"");
     cc.model = c.choice("model", "", {"capsule", "rbc", "drop", "rigid"});
     const double nu_def = cc.model == "capsule" ? 0.98 : cc.model == "rbc" ? 0.64 : 1.0;
-    if (cc.model == "rbc") cc.reduced_volume = c.number("reduced_volume", nu_def, 0.3, 0.74);
-    else cc.reduced_volume = c.number("reduced_volume", nu_def, 0.0, 1.0, true);
+    if (cc.model == "rbc")
+      cc.reduced_volume = c.number("reduced_volume", nu_def, 0.3, 0.74);
+    else
+      cc.reduced_volume = c.number("reduced_volume", nu_def, 0.0, 1.0, true);
     const bool elastic = cc.model == "capsule" || cc.model == "rbc";
     // mu gamma_dot R in N/m for the physical system
-    const double stress_scale = physical ? s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s * s.units.radius_um * 1e-6 : 0.0;
+    const double stress_scale =
+        physical ? s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s * s.units.radius_um * 1e-6 : 0.0;
     if (physical) {
       for (const char* k : {"Ca", "Ca_shen2018", "bending"})
         if (c.has(k))
-          c.fail(k, std::string("in physical units give the moduli instead: shear_modulus (uN/m), bending_modulus (J)") +
-                        (cc.model == "drop" ? ", surface_tension (uN/m)" : ""));
+          c.fail(k,
+                 std::string("in physical units give the moduli instead: shear_modulus (uN/m), bending_modulus (J)") +
+                     (cc.model == "drop" ? ", surface_tension (uN/m)" : ""));
     } else {
       for (const char* k : {"shear_modulus", "bending_modulus", "surface_tension"})
-        if (c.has(k)) c.fail(k, "is a physical quantity; set [units] system = \"physical\" or give the dimensionless group");
+        if (c.has(k))
+          c.fail(k, "is a physical quantity; set [units] system = \"physical\" or give the dimensionless group");
     }
-    if (elastic && c.has("surface_tension")) c.fail("surface_tension", "applies to drops; a capsule or RBC has a shear_modulus");
+    if (elastic && c.has("surface_tension"))
+      c.fail("surface_tension", "applies to drops; a capsule or RBC has a shear_modulus");
     if (physical && elastic) {
-      if (!c.has("shear_modulus")) c.fail("shear_modulus", "an elastic cell needs its shear modulus G_s in uN/m, e.g. 5.3");
+      if (!c.has("shear_modulus"))
+        c.fail("shear_modulus", "an elastic cell needs its shear modulus G_s in uN/m, e.g. 5.3");
       const double Gs = c.number("shear_modulus", 1.0, 0.0, 1e9, true) * 1e-6;
       cc.law = c.choice("law", "skalak", {"skalak", "neo-hookean"});
       cc.Ca = stress_scale / Gs;
       cc.C = c.number("C", cc.law == "skalak" ? 1.0 : 0.0, -0.5, 1e6, true);
-      if (cc.law == "neo-hookean" && c.has("C")) c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
-      if (c.has("kappa_alpha_over_kappa_s")) c.fail("kappa_alpha_over_kappa_s", "use it with Ca_shen2018; with a shear modulus, set C");
+      if (cc.law == "neo-hookean" && c.has("C"))
+        c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
+      if (c.has("kappa_alpha_over_kappa_s"))
+        c.fail("kappa_alpha_over_kappa_s", "use it with Ca_shen2018; with a shear modulus, set C");
       const double R = s.units.radius_um * 1e-6;
       cc.bending = c.number("bending_modulus", 0.0, 0.0, 1e-9) / (Gs * R * R);
       cc.spontaneous_curvature = c.number("spontaneous_curvature", 0.0, -1e3, 1e3);
@@ -459,7 +509,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     if (!physical && elastic) {
       cc.law = c.choice("law", "skalak", {"skalak", "neo-hookean"});
       if (c.has("Ca_shen2018")) {
-        if (c.has("Ca")) c.fail("Ca_shen2018", "give either Ca (with G_s) or Ca_shen2018 (the paper's, with kappa_s), not both");
+        if (c.has("Ca"))
+          c.fail("Ca_shen2018", "give either Ca (with G_s) or Ca_shen2018 (the paper's, with kappa_s), not both");
         cc.from_paper = true;
         cc.Ca_shen2018 = c.number("Ca_shen2018", 0.05, 0.0, 1e3, true);
         cc.kappa_ratio = c.number("kappa_alpha_over_kappa_s", 200.0, 0.0, 1e6, true);
@@ -468,11 +519,14 @@ Scene parse_scene(const std::string& text, const std::string& name) {
         cc.Ca = membrane::capillary_from_shen2018(cc.Ca_shen2018);
         cc.C = m.C;
       } else {
-        if (!c.has("Ca")) c.fail("Ca", "an elastic cell needs its capillary number Ca = mu gamma_dot R/G_s (or Ca_shen2018)");
+        if (!c.has("Ca"))
+          c.fail("Ca", "an elastic cell needs its capillary number Ca = mu gamma_dot R/G_s (or Ca_shen2018)");
         cc.Ca = c.number("Ca", 0.1, 0.0, 1e3, true);
-        if (c.has("kappa_alpha_over_kappa_s")) c.fail("kappa_alpha_over_kappa_s", "use it with Ca_shen2018; with Ca, set C");
+        if (c.has("kappa_alpha_over_kappa_s"))
+          c.fail("kappa_alpha_over_kappa_s", "use it with Ca_shen2018; with Ca, set C");
         cc.C = c.number("C", cc.law == "skalak" ? 1.0 : 0.0, -0.5, 1e6, true);
-        if (cc.law == "neo-hookean" && c.has("C")) c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
+        if (cc.law == "neo-hookean" && c.has("C"))
+          c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
       }
       cc.bending = c.number("bending", 0.0, 0.0, 1e6);
       cc.spontaneous_curvature = c.number("spontaneous_curvature", 0.0, -1e3, 1e3);
@@ -490,7 +544,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
         c.fail("surface_tension", "does not apply to a rigid particle");
       }
     }
-    if (cc.model == "rigid" && c.has("viscosity_ratio")) c.fail("viscosity_ratio", "a rigid particle has no viscosity ratio");
+    if (cc.model == "rigid" && c.has("viscosity_ratio"))
+      c.fail("viscosity_ratio", "a rigid particle has no viscosity ratio");
     cc.viscosity_ratio = c.number("viscosity_ratio", 1.0, 0.0, 1e6, true);
     const auto ctr = c.numbers("center", 3, {0, 0, 0});
     cc.center = Eigen::Vector3d(ctr[0], ctr[1], ctr[2]) / L;
@@ -507,7 +562,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   // at p = 6 within a quarter of one, while upsample 3 holds it at p = 8. Upsample 2 is tested up
   // to C = 10.
   bool stiff_area = false;
-  for (const auto& c : s.cells) stiff_area = stiff_area || ((c.model == "rbc" || c.model == "capsule") && c.law == "skalak" && c.C > 10);
+  for (const auto& c : s.cells)
+    stiff_area = stiff_area || ((c.model == "rbc" || c.model == "capsule") && c.law == "skalak" && c.C > 10);
   if (stiff_area && !num.has("upsample")) {
     s.numerics.upsample = 3;
     if (s.numerics.p * s.numerics.upsample > 128)
@@ -520,13 +576,16 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   if (s.numerics.semi_implicit())
     for (const auto& c : s.cells)
       if (c.model == "rigid" || c.viscosity_ratio != 1.0)
-        num.fail("integrator", "the semi-implicit scheme handles deformable cells with viscosity_ratio 1 only; "
-                               "use \"rk4\" or \"adaptive\" for cell " + std::to_string(c.line));
+        num.fail("integrator",
+                 "the semi-implicit scheme handles deformable cells with viscosity_ratio 1 only; "
+                 "use \"rk4\" or \"adaptive\" for cell " +
+                     std::to_string(c.line));
   place_randomly(root, name, s);
   validate_geometry(s);
   if (s.lateral == "periodic") {
     if (s.walls != "two")
-      dom.fail("lateral", "periodic boxes are implemented between two walls only; set walls = \"two\" or lateral = \"unbounded\"");
+      dom.fail("lateral",
+               "periodic boxes are implemented between two walls only; set walls = \"two\" or lateral = \"unbounded\"");
     if (s.numerics.kernel == "exact")
       num.fail("kernel", "a periodic box needs the tabulated kernel; remove kernel = \"exact\"");
   }
@@ -535,10 +594,14 @@ Scene parse_scene(const std::string& text, const std::string& name) {
 
 sh::ShVector initial_shape(const CellConfig& c, int p) {
   sh::ShVector x;
-  if (c.model == "rbc") x = surface::shapes::rbc_reference(p, c.reduced_volume);
-  else if (c.reduced_volume < 1.0) x = surface::shapes::capsule_reference(p, c.reduced_volume);
-  else x = surface::shapes::sphere(p);
-  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), c.axis.normalized()).toRotationMatrix();
+  if (c.model == "rbc")
+    x = surface::shapes::rbc_reference(p, c.reduced_volume);
+  else if (c.reduced_volume < 1.0)
+    x = surface::shapes::capsule_reference(p, c.reduced_volume);
+  else
+    x = surface::shapes::sphere(p);
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), c.axis.normalized()).toRotationMatrix();
   return surface::shapes::transformed(x, R, c.center);
 }
 
@@ -553,10 +616,12 @@ Scene load_scene(const std::string& path) {
 std::vector<std::string> active_effects(const Scene& s) {
   std::vector<std::string> e;
   e.push_back(s.walls == "none" ? "unbounded shear flow (free-space kernel)"
-              : s.walls == "one" ? "one wall at x = " + fmt(s.wall) + " (Blake kernel)"
-                                 : "two walls, gap W = " + fmt(s.gap) + " (Liron-Mochon kernel, " +
-                                       (s.numerics.kernel == "exact" ? std::string("exact quadrature: slow, for reference")
-                                                                     : "tabulated to " + fmt(s.numerics.kernel_tol)) + ")");
+              : s.walls == "one"
+                  ? "one wall at x = " + fmt(s.wall) + " (Blake kernel)"
+                  : "two walls, gap W = " + fmt(s.gap) + " (Liron-Mochon kernel, " +
+                        (s.numerics.kernel == "exact" ? std::string("exact quadrature: slow, for reference")
+                                                      : "tabulated to " + fmt(s.numerics.kernel_tol)) +
+                        ")");
   if (s.lateral == "periodic") e.push_back("lateral periodicity " + fmt(s.box_y) + " x " + fmt(s.box_z));
   bool contrast = false, rigid = false, elastic = false, area = false, bend = false, tension = false;
   for (const auto& c : s.cells) {
@@ -577,7 +642,8 @@ std::vector<std::string> active_effects(const Scene& s) {
   if (s.numerics.semi_implicit())
     e.push_back("a linear solve per step: the semi-implicit stages (GMRES, rtol " + fmt(s.numerics.gmres_rtol) +
                 (s.numerics.precondition_every > 0 ? ", per-cell preconditioner)" : ", no preconditioner)"));
-  else if (!contrast && !rigid) e.push_back("no linear solve: every velocity is an explicit integral");
+  else if (!contrast && !rigid)
+    e.push_back("no linear solve: every velocity is an explicit integral");
   return e;
 }
 
@@ -597,7 +663,8 @@ std::vector<std::pair<std::string, std::string>> definition(const Scene& s) {
   if (s.walls == "one") d.emplace_back("domain.wall", num(s.wall));
   if (s.walls == "two") d.emplace_back("domain.gap", num(s.gap));
   d.emplace_back("domain.lateral", s.lateral);
-  if (s.lateral == "periodic") d.emplace_back("domain.box", std::string("[").append(num(s.box_y)).append(", ").append(num(s.box_z)).append("]"));
+  if (s.lateral == "periodic")
+    d.emplace_back("domain.box", std::string("[").append(num(s.box_y)).append(", ").append(num(s.box_z)).append("]"));
   d.emplace_back("flow.shear_rate", num(s.shear_rate));
   d.emplace_back("cells", std::to_string(s.cells.size()));
   const Numerics& n = s.numerics;
@@ -646,8 +713,9 @@ std::string describe(const Scene& s) {
   if (!s.placement.empty()) o << "placement: " << s.placement << "\n";
   if (s.units.system == "physical")
     o << "physical units: R = " << s.units.radius_um << " um, mu = " << s.units.viscosity_mPas << " mPa s, shear rate "
-      << s.units.shear_rate_per_s << " 1/s: time unit " << 1.0 / s.units.shear_rate_per_s << " s, stress unit mu gamma_dot = "
-      << s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s << " Pa, tension unit mu gamma_dot R = "
+      << s.units.shear_rate_per_s << " 1/s: time unit " << 1.0 / s.units.shear_rate_per_s
+      << " s, stress unit mu gamma_dot = " << s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s
+      << " Pa, tension unit mu gamma_dot R = "
       << s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s * s.units.radius_um << " uN/m\n";
   o << "numerics: p = " << s.numerics.p << ", evaluation grids of order " << s.numerics.p * s.numerics.upsample
     << ", integrator " << s.numerics.integrator << ", dt = " << s.numerics.dt;
@@ -658,15 +726,17 @@ std::string describe(const Scene& s) {
     else
       o << ", no preconditioner";
   }
-  if (s.numerics.wall_order != s.numerics.p) o << ", smooth wall part on the order-" << s.numerics.wall_order << " grid";
+  if (s.numerics.wall_order != s.numerics.p)
+    o << ", smooth wall part on the order-" << s.numerics.wall_order << " grid";
   if (s.numerics.wall_smooth == "spectral")
-    o << ", smooth wall part by its Ewald-type split (spectral" << (s.numerics.pair_cutoff ? ", pair cutoff)" : ", every pair)");
-  if (s.numerics.volume_correction > 0)
-    o << ", volume corrected above |dV/V0| = " << s.numerics.volume_correction;
-  o << ", t_end = " << s.numerics.t_end << ", GMRES rtol " << s.numerics.gmres_rtol
-    << ", near-singular " << (s.numerics.near_singular ? "on" : "off") << "\n";
+    o << ", smooth wall part by its Ewald-type split (spectral"
+      << (s.numerics.pair_cutoff ? ", pair cutoff)" : ", every pair)");
+  if (s.numerics.volume_correction > 0) o << ", volume corrected above |dV/V0| = " << s.numerics.volume_correction;
+  o << ", t_end = " << s.numerics.t_end << ", GMRES rtol " << s.numerics.gmres_rtol << ", near-singular "
+    << (s.numerics.near_singular ? "on" : "off") << "\n";
   o << "output: every " << s.output.every << ", checkpoints every " << s.output.checkpoint_every
-    << (s.output.checkpoints_kept == 0 ? " (all kept)" : " (the newest " + std::to_string(s.output.checkpoints_kept) + " kept)");
+    << (s.output.checkpoints_kept == 0 ? " (all kept)"
+                                       : " (the newest " + std::to_string(s.output.checkpoints_kept) + " kept)");
   if (s.output.surfaces) o << ", surfaces (run.h5, run.xmf) every " << s.output.surfaces_every;
   if (s.output.units == "physical") o << "; written in um, s and Pa";
   o << "\n";

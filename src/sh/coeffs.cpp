@@ -49,9 +49,7 @@ ShVector resample(const ShVector& f, int q, const std::function<double(int l, in
 }
 
 std::function<double(int l, int q)> exponential_filter(double alpha, int s) {
-  return [alpha, s](int l, int q) {
-    return q > 0 ? std::exp(-alpha * std::pow(double(l) / q, 2 * s)) : 1.0;
-  };
+  return [alpha, s](int l, int q) { return q > 0 ? std::exp(-alpha * std::pow(double(l) / q, 2 * s)) : 1.0; };
 }
 
 }  // namespace bics::sh

@@ -37,8 +37,8 @@ void legendre_table(int p, double theta, std::vector<double>& value, std::vector
     if (m > 0) pmm *= std::sqrt((2.0 * m + 1.0) / (2.0 * m)) * s;
     value[lm_index(p, m, m)] = pmm;
     if (m == p) break;
-    double pl2 = pmm;                                   // Pbar_{l-2,m}
-    double pl1 = std::sqrt(2.0 * m + 3.0) * t * pmm;    // Pbar_{m+1,m}
+    double pl2 = pmm;                                 // Pbar_{l-2,m}
+    double pl1 = std::sqrt(2.0 * m + 3.0) * t * pmm;  // Pbar_{m+1,m}
     value[lm_index(p, m + 1, m)] = pl1;
     for (int l = m + 2; l <= p; ++l) {
       const double l2 = double(l) * l, m2 = double(m) * m;

@@ -52,7 +52,11 @@ struct LatitudeRotation::Fft {
 };
 
 LatitudeRotation::LatitudeRotation(const ShGrid& quad, int pf, double theta0, int ntargets)
-    : quad_(quad), pf_(pf), ntargets_(ntargets), nhalf_(ntargets / 2 + 1), theta0_(theta0),
+    : quad_(quad),
+      pf_(pf),
+      ntargets_(ntargets),
+      nhalf_(ntargets / 2 + 1),
+      theta0_(theta0),
       fft_(std::make_unique<Fft>()) {
   require(pf >= 0 && ntargets >= 2 * pf + 1,
           "LatitudeRotation: need at least 2p+1 targets per latitude for fields of order p");
@@ -74,8 +78,8 @@ LatitudeRotation::LatitudeRotation(const ShGrid& quad, int pf, double theta0, in
   fft_->real = fftw_alloc_real(std::size_t(npts) * ntargets);
   int n[1] = {ntargets};
   // input: point q's half spectrum contiguous; output: target j, point q at j*npts + q
-  fft_->c2r = fftw_plan_many_dft_c2r(1, n, npts, fft_->half, nullptr, 1, nhalf_, fft_->real, nullptr,
-                                     npts, 1, FFTW_ESTIMATE);
+  fft_->c2r =
+      fftw_plan_many_dft_c2r(1, n, npts, fft_->half, nullptr, 1, nhalf_, fft_->real, nullptr, npts, 1, FFTW_ESTIMATE);
   require(fft_->c2r != nullptr, "LatitudeRotation: FFTW could not make a plan");
 }
 

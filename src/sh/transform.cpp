@@ -35,10 +35,10 @@ ShTransform::ShTransform(int p) : grid_(p), nhalf_(grid_.nlon() / 2 + 1), fft_(s
   fft_->real = fftw_alloc_real(std::size_t(nlat) * nlon);
   fft_->half = fftw_alloc_complex(std::size_t(nlat) * nhalf_);
   int n[1] = {nlon};
-  fft_->r2c = fftw_plan_many_dft_r2c(1, n, nlat, fft_->real, nullptr, 1, nlon, fft_->half, nullptr, 1,
-                                     nhalf_, FFTW_ESTIMATE);
-  fft_->c2r = fftw_plan_many_dft_c2r(1, n, nlat, fft_->half, nullptr, 1, nhalf_, fft_->real, nullptr, 1,
-                                     nlon, FFTW_ESTIMATE);
+  fft_->r2c =
+      fftw_plan_many_dft_r2c(1, n, nlat, fft_->real, nullptr, 1, nlon, fft_->half, nullptr, 1, nhalf_, FFTW_ESTIMATE);
+  fft_->c2r =
+      fftw_plan_many_dft_c2r(1, n, nlat, fft_->half, nullptr, 1, nhalf_, fft_->real, nullptr, 1, nlon, FFTW_ESTIMATE);
   require(fft_->r2c && fft_->c2r, "FFTW could not make a plan for order " + std::to_string(p));
 }
 
@@ -46,8 +46,7 @@ ShTransform::~ShTransform() = default;
 
 ShCoeffs ShTransform::analyze(const GridField& f) const {
   const int p = order(), nlat = grid_.nlat(), nlon = grid_.nlon();
-  require(f.rows() == nlat && f.cols() == nlon,
-          "analyze: field is not on the grid of order " + std::to_string(p));
+  require(f.rows() == nlat && f.cols() == nlon, "analyze: field is not on the grid of order " + std::to_string(p));
   std::copy(f.data(), f.data() + f.size(), fft_->real);
   fftw_execute(fft_->r2c);
   ShCoeffs out(p);
@@ -79,15 +78,13 @@ GridField ShTransform::d_phi(const GridField& f) const {
   return fourier_synthesis(G, 1);
 }
 
-ShVector ShTransform::analyze(const GridVector& f) const {
-  return {analyze(f[0]), analyze(f[1]), analyze(f[2])};
-}
+ShVector ShTransform::analyze(const GridVector& f) const { return {analyze(f[0]), analyze(f[1]), analyze(f[2])}; }
 
 void ShTransform::legendre_sum(const std::vector<Eigen::MatrixXd>& T, const ShCoeffs& c,
                                std::vector<std::complex<double>>& G) const {
   const int p = order(), pc = c.p, nlat = grid_.nlat();
-  require(pc <= p, "synthesize: coefficients of order " + std::to_string(pc) +
-                       " on a grid of order " + std::to_string(p) + "; resample them first");
+  require(pc <= p, "synthesize: coefficients of order " + std::to_string(pc) + " on a grid of order " +
+                       std::to_string(p) + "; resample them first");
   G.assign(std::size_t(nlat) * nhalf_, {0.0, 0.0});
   Eigen::Matrix<double, 2, Eigen::Dynamic> S(2, nlat);
   for (int m = 0; m <= pc; ++m) {
@@ -119,12 +116,24 @@ GridField ShTransform::fourier_synthesis(const std::vector<std::complex<double>>
 GridField ShTransform::synthesize(const ShCoeffs& c, Deriv d) const {
   std::vector<std::complex<double>> G;
   switch (d) {
-    case Deriv::None: legendre_sum(P_, c, G); return fourier_synthesis(G, 0);
-    case Deriv::Theta: legendre_sum(dP_, c, G); return fourier_synthesis(G, 0);
-    case Deriv::Phi: legendre_sum(P_, c, G); return fourier_synthesis(G, 1);
-    case Deriv::ThetaTheta: legendre_sum(d2P_, c, G); return fourier_synthesis(G, 0);
-    case Deriv::ThetaPhi: legendre_sum(dP_, c, G); return fourier_synthesis(G, 1);
-    case Deriv::PhiPhi: legendre_sum(P_, c, G); return fourier_synthesis(G, 2);
+    case Deriv::None:
+      legendre_sum(P_, c, G);
+      return fourier_synthesis(G, 0);
+    case Deriv::Theta:
+      legendre_sum(dP_, c, G);
+      return fourier_synthesis(G, 0);
+    case Deriv::Phi:
+      legendre_sum(P_, c, G);
+      return fourier_synthesis(G, 1);
+    case Deriv::ThetaTheta:
+      legendre_sum(d2P_, c, G);
+      return fourier_synthesis(G, 0);
+    case Deriv::ThetaPhi:
+      legendre_sum(dP_, c, G);
+      return fourier_synthesis(G, 1);
+    case Deriv::PhiPhi:
+      legendre_sum(P_, c, G);
+      return fourier_synthesis(G, 2);
   }
   throw Error("synthesize: unknown derivative");
 }

@@ -81,7 +81,8 @@ void GmresSolver::release() {
 
 KrylovResult GmresSolver::solve(const LinearMap& apply, const std::vector<double>& b, std::vector<double>& x,
                                 const LinearMap* precondition) {
-  require(b.size() == std::size_t(nloc_) && x.size() == std::size_t(nloc_), "GMRES: the vectors must have the solver's size");
+  require(b.size() == std::size_t(nloc_) && x.size() == std::size_t(nloc_),
+          "GMRES: the vectors must have the solver's size");
   require(!preconditioned_ || precondition, "GMRES: a preconditioned solver needs its preconditioner");
   op_ = apply;
   pm_ = preconditioned_ ? *precondition : LinearMap();

@@ -18,8 +18,10 @@ std::vector<sh::ShVector> CellModel::loads(const std::vector<sh::ShVector>& x) c
   std::vector<sh::ShVector> f(x.size());
   const int p = solver_.discretization().p;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (cells_[i].membrane && !cells_[i].body.rigid) f[i] = cells_[i].membrane->load(x[i]);
-    else f[i] = {sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
+    if (cells_[i].membrane && !cells_[i].body.rigid)
+      f[i] = cells_[i].membrane->load(x[i]);
+    else
+      f[i] = {sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
   }
   return f;
 }
@@ -77,14 +79,15 @@ StepReport AdaptiveRk23::step(const Rhs& rhs, double t, double dt, std::vector<s
   const auto k3 = rhs(t + 0.75 * dt, axpy(x, 0.75 * dt, k2));
   std::vector<sh::ShVector> x3 = x;
   for (std::size_t i = 0; i < x.size(); ++i)
-    for (int c = 0; c < 3; ++c) x3[i][c].c += dt * (2.0 / 9.0 * k1[i][c].c + 1.0 / 3.0 * k2[i][c].c + 4.0 / 9.0 * k3[i][c].c);
+    for (int c = 0; c < 3; ++c)
+      x3[i][c].c += dt * (2.0 / 9.0 * k1[i][c].c + 1.0 / 3.0 * k2[i][c].c + 4.0 / 9.0 * k3[i][c].c);
   const auto k4 = rhs(t + dt, x3);
   double err = 0.0;
   bool finite = true;
   for (std::size_t i = 0; i < x.size(); ++i)
     for (int c = 0; c < 3; ++c) {
-      const Eigen::VectorXcd e = dt * (-5.0 / 72.0 * k1[i][c].c + 1.0 / 12.0 * k2[i][c].c + 1.0 / 9.0 * k3[i][c].c -
-                                       1.0 / 8.0 * k4[i][c].c);
+      const Eigen::VectorXcd e =
+          dt * (-5.0 / 72.0 * k1[i][c].c + 1.0 / 12.0 * k2[i][c].c + 1.0 / 9.0 * k3[i][c].c - 1.0 / 8.0 * k4[i][c].c);
       for (Eigen::Index j = 0; j < e.size(); ++j) {
         const double scale = o_.atol + o_.rtol * std::abs(x3[i][c].c[j]);
         const double r = std::abs(e[j]) / scale;
@@ -112,10 +115,11 @@ double AdaptiveRk23::advance(const Rhs& rhs, double t0, double t1, double dt, st
   while (t < t1 - 1e-14 * std::max(1.0, std::abs(t1))) {
     const double h = std::min(dt, t1 - t);
     const StepReport r = step(rhs, t, h, x);
-    if (r.accepted) t += h;
+    if (r.accepted)
+      t += h;
     else if (h <= o_.dt_min * (1 + 1e-12))
-      throw Error("adaptive time stepping: the step fell to dt_min = " + std::to_string(o_.dt_min) + " at t = " +
-                  std::to_string(t) + " (error estimate " + std::to_string(r.error) +
+      throw Error("adaptive time stepping: the step fell to dt_min = " + std::to_string(o_.dt_min) +
+                  " at t = " + std::to_string(t) + " (error estimate " + std::to_string(r.error) +
                   "); the run is unstable or too stiff for explicit steps: lower Ca stiffness, raise p, or use the "
                   "semi-implicit scheme");
     dt = r.dt_next;

@@ -44,7 +44,7 @@ std::vector<ProbeValue> probe(VelocitySolver& solver, const std::vector<sh::ShVe
 }
 
 std::vector<CellMotion> cell_velocities(VelocitySolver& solver, const std::vector<sh::ShVector>& x,
-                                             const std::vector<sh::ShVector>& f, const std::vector<Body>& bodies) {
+                                        const std::vector<sh::ShVector>& f, const std::vector<Body>& bodies) {
   int size = 1;
   MPI_Comm_size(solver.comm(), &size);
   require(size == 1, "cell_velocities: the cells' velocities are evaluated on one rank");

@@ -15,7 +15,8 @@ std::vector<sh::ShVector> unpack(const double* a, std::size_t n, int p) {
   std::vector<sh::ShVector> v(n, {sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)});
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c)
-      std::copy_n(a + i * per_cell(p) + c * 2 * sh::num_lm(p), 2 * sh::num_lm(p), reinterpret_cast<double*>(v[i][c].c.data()));
+      std::copy_n(a + i * per_cell(p) + c * 2 * sh::num_lm(p), 2 * sh::num_lm(p),
+                  reinterpret_cast<double*>(v[i][c].c.data()));
   return v;
 }
 // y += a x, cell by cell
@@ -33,7 +34,8 @@ double squared_norm(const std::vector<sh::ShVector>& v) {
 void pack(const std::vector<sh::ShVector>& v, double* a, int p) {
   for (std::size_t i = 0; i < v.size(); ++i)
     for (int c = 0; c < 3; ++c)
-      std::copy_n(reinterpret_cast<const double*>(v[i][c].c.data()), 2 * sh::num_lm(p), a + i * per_cell(p) + c * 2 * sh::num_lm(p));
+      std::copy_n(reinterpret_cast<const double*>(v[i][c].c.data()), 2 * sh::num_lm(p),
+                  a + i * per_cell(p) + c * 2 * sh::num_lm(p));
 }
 }  // namespace
 
@@ -150,7 +152,8 @@ void SemiImplicit::step(double dt, std::vector<sh::ShVector>& x) {
     std::vector<double> k = b;
     const bool pre = o_.precondition_every > 0;
     if (!gmres_ || gmres_->local_size() != PetscInt(b.size()))
-      gmres_ = std::make_unique<GmresSolver>(linear_.comm(), "bics_si_", PetscInt(b.size()), pre, o_.gmres_rtol, o_.max_iterations);
+      gmres_ = std::make_unique<GmresSolver>(linear_.comm(), "bics_si_", PetscInt(b.size()), pre, o_.gmres_rtol,
+                                             o_.max_iterations);
     const KrylovResult res = gmres_->solve(apply, b, k, pre ? &precondition : nullptr);
     iterations_ += res.iterations;
     if (!res.converged) throw Error("GMRES did not converge in the semi-implicit step (" + res.reason + "); reduce dt");

@@ -25,10 +25,12 @@ void for_each_source_block(const std::vector<int>& owner, F&& body) {
 }
 
 // acc += the kernel sum of one block of sources (single layer: q; double layer: normals and m)
-void kernel_sum(const kernels::Kernel& k, Layer layer, const Points& x, const Points& y, const Points& n, const Points& q,
-                Points& acc) {
-  if (layer == Layer::single) k.stokeslet(x, y, q, acc);
-  else k.stresslet(x, y, n, q, acc);
+void kernel_sum(const kernels::Kernel& k, Layer layer, const Points& x, const Points& y, const Points& n,
+                const Points& q, Points& acc) {
+  if (layer == Layer::single)
+    k.stokeslet(x, y, q, acc);
+  else
+    k.stresslet(x, y, n, q, acc);
 }
 
 // The own cell's free-space part by the singular quadrature (docs/boundary-integrals.md).
@@ -59,8 +61,11 @@ class SelfRegular final : public Term {
     for_each_source_block(g.owner, [&](int gj, auto rows) {
       if (gj != gi) return;
       Points acc = Points::Zero(u.rows(), 3);
-      if (d.layer == Layer::single) ctx.kernel.regular_stokeslet(cells.xt[i], g.y(rows, Eigen::all), d.q[kUpsampled](rows, Eigen::all), acc);
-      else ctx.kernel.regular_stresslet(cells.xt[i], g.y(rows, Eigen::all), g.n(rows, Eigen::all), d.q[kUpsampled](rows, Eigen::all), acc);
+      if (d.layer == Layer::single)
+        ctx.kernel.regular_stokeslet(cells.xt[i], g.y(rows, Eigen::all), d.q[kUpsampled](rows, Eigen::all), acc);
+      else
+        ctx.kernel.regular_stresslet(cells.xt[i], g.y(rows, Eigen::all), g.n(rows, Eigen::all),
+                                     d.q[kUpsampled](rows, Eigen::all), acc);
       u += acc * inv8pi;
     });
   }
@@ -143,8 +148,10 @@ class WallImages final : public Term {
     for_each_source_block(g.owner, [&](int gj, auto rows) {
       if (d.skip(cells, gj) || ctx.beyond_cutoff(cells, d, gi, gj)) return;
       const Points y = g.y(rows, Eigen::all).rowwise() + ctx.shift(cells, gi, gj);
-      if (d.layer == Layer::single) ctx.kernel.image_stokeslet(cells.xt[i], y, d.q[kImage](rows, Eigen::all), acc);
-      else ctx.kernel.image_stresslet(cells.xt[i], y, g.n(rows, Eigen::all), d.q[kImage](rows, Eigen::all), acc);
+      if (d.layer == Layer::single)
+        ctx.kernel.image_stokeslet(cells.xt[i], y, d.q[kImage](rows, Eigen::all), acc);
+      else
+        ctx.kernel.image_stresslet(cells.xt[i], y, g.n(rows, Eigen::all), d.q[kImage](rows, Eigen::all), acc);
     });
     u += acc * inv8pi;
   }
@@ -179,8 +186,10 @@ class WallSmooth final : public Term {
     for_each_source_block(g.owner, [&](int gj, auto rows) {
       if (d.skip(cells, gj)) return;
       const Points y = g.y(rows, Eigen::all).rowwise() + ctx.shift(cells, gi, gj);
-      if (d.layer == Layer::single) ctx.kernel.smooth_stokeslet(x, y, d.q[kOrderP](rows, Eigen::all), acc);
-      else ctx.kernel.smooth_stresslet(x, y, g.n(rows, Eigen::all), d.q[kOrderP](rows, Eigen::all), acc);
+      if (d.layer == Layer::single)
+        ctx.kernel.smooth_stokeslet(x, y, d.q[kOrderP](rows, Eigen::all), acc);
+      else
+        ctx.kernel.smooth_stresslet(x, y, g.n(rows, Eigen::all), d.q[kOrderP](rows, Eigen::all), acc);
     });
     u += to_order_p(ctx, acc) * inv8pi;
   }
@@ -249,8 +258,10 @@ std::vector<std::unique_ptr<Term>> make_terms(const kernels::Kernel& kernel, con
   if (d.near_singular) t.push_back(std::make_unique<NearSingular>());
   if (split) {
     t.push_back(std::make_unique<WallImages>());
-    if (kernel.spectral_smooth()) t.push_back(std::make_unique<WallSmoothSpectral>(*kernel.spectral_smooth()));
-    else t.push_back(std::make_unique<WallSmooth>());
+    if (kernel.spectral_smooth())
+      t.push_back(std::make_unique<WallSmoothSpectral>(*kernel.spectral_smooth()));
+    else
+      t.push_back(std::make_unique<WallSmooth>());
   } else if (kernel.has_regular_part()) {
     t.push_back(std::make_unique<SelfRegular>());
   }

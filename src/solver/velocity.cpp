@@ -6,10 +6,10 @@
 
 #include "bics/kernels/two_wall_spectral.hpp"
 #include "bics/solver/krylov.hpp"
-#include "terms.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 #include "bics/util/mpi.hpp"
+#include "terms.hpp"
 
 namespace bics::solver {
 
@@ -36,12 +36,14 @@ std::vector<sh::ShVector> allgather_coeffs(const std::vector<sh::ShVector>& loca
   std::vector<double> buf(local.size() * per);
   for (std::size_t i = 0; i < local.size(); ++i)
     for (int c = 0; c < 3; ++c)
-      std::copy_n(reinterpret_cast<const double*>(local[i][c].c.data()), 2 * sh::num_lm(p), buf.data() + i * per + c * 2 * sh::num_lm(p));
+      std::copy_n(reinterpret_cast<const double*>(local[i][c].c.data()), 2 * sh::num_lm(p),
+                  buf.data() + i * per + c * 2 * sh::num_lm(p));
   const std::vector<double> all = allgather(buf.data(), int(buf.size()), comm);
   std::vector<sh::ShVector> out(all.size() / per, {sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)});
   for (std::size_t i = 0; i < out.size(); ++i)
     for (int c = 0; c < 3; ++c)
-      std::copy_n(all.data() + i * per + c * 2 * sh::num_lm(p), 2 * sh::num_lm(p), reinterpret_cast<double*>(out[i][c].c.data()));
+      std::copy_n(all.data() + i * per + c * 2 * sh::num_lm(p), 2 * sh::num_lm(p),
+                  reinterpret_cast<double*>(out[i][c].c.data()));
   return out;
 }
 
@@ -62,9 +64,17 @@ Points gathered(const std::vector<Points>& parts, MPI_Comm comm) { return allgat
 }  // namespace
 
 VelocitySolver::VelocitySolver(const kernels::Kernel& kernel, ShearFlow flow, Discretization d, MPI_Comm comm)
-    : kernel_(kernel), flow_(flow), d_(d), comm_(comm), tp_(d.p), tq_(d.q_smooth),
-      tnear_(d.q_near > 0 ? d.q_near : 4 * d.p), tw_(d.q_wall > 0 ? d.q_wall : d.p), singular_(d.p, d.q_singular),
-      terms_(detail::make_terms(kernel, d)), grids_(detail::grids_needed(terms_)) {
+    : kernel_(kernel),
+      flow_(flow),
+      d_(d),
+      comm_(comm),
+      tp_(d.p),
+      tq_(d.q_smooth),
+      tnear_(d.q_near > 0 ? d.q_near : 4 * d.p),
+      tw_(d.q_wall > 0 ? d.q_wall : d.p),
+      singular_(d.p, d.q_singular),
+      terms_(detail::make_terms(kernel, d)),
+      grids_(detail::grids_needed(terms_)) {
   require(d.q_wall == 0 || (d.q_wall >= 2 && d.q_wall <= d.p),
           "velocity solver: the smooth wall part's order must lie in [2, p] (0: p)");
   require(d.q_smooth >= d.p, "velocity solver: the upsampled order must be at least p");
@@ -116,7 +126,8 @@ Cells VelocitySolver::make_cells(const std::vector<sh::ShVector>& x, const std::
       // the images of a point at distance d from a wall lie 2d beyond it: the fine grid when that is
       // within the near zone (four spacings of the upsampled grid), as for the free-space part
       double dmin = INFINITY;
-      for (Eigen::Index k = 0; k < sq.x.rows(); ++k) dmin = std::min(dmin, kernel_.wall_distance(sq.x.row(k).transpose()));
+      for (Eigen::Index k = 0; k < sq.x.rows(); ++k)
+        dmin = std::min(dmin, kernel_.wall_distance(sq.x.row(k).transpose()));
       const double zone = 4.0 * std::sqrt(sq.w.sum() / double(sq.x.rows()));
       const sh::ShTransform& t = 2.0 * dmin < zone ? tnear_ : tq_;
       cells.image_order.push_back(t.grid().order());
@@ -128,7 +139,8 @@ Cells VelocitySolver::make_cells(const std::vector<sh::ShVector>& x, const std::
       // field, the Hele-Shaw dipoles of all its periodic images; only the targets go coarse
       cells.src[detail::kOrderP].push_back(quadrature::surface_sources(s));
       const int pw = tw_.grid().order();
-      if (pw != d_.p) cells.xt_w.push_back(quadrature::to_points(surface::Surface(tw_, sh::resample(x[i], pw)).position()));
+      if (pw != d_.p)
+        cells.xt_w.push_back(quadrature::to_points(surface::Surface(tw_, sh::resample(x[i], pw)).position()));
     }
     c_local.push_back(cells.c[i]);
     area_local.push_back(sq.w.sum());
@@ -177,15 +189,16 @@ Cells VelocitySolver::make_cells(const std::vector<sh::ShVector>& x, const std::
   cells.radius_all.assign(ncells, 0.0);
   for (std::size_t s = 0; s < up.owner.size(); ++s) {
     const int j = up.owner[s];
-    cells.radius_all[j] = std::max(cells.radius_all[j], (up.y.row(Eigen::Index(s)).transpose() - cells.center_all[j]).norm());
+    cells.radius_all[j] =
+        std::max(cells.radius_all[j], (up.y.row(Eigen::Index(s)).transpose() - cells.center_all[j]).norm());
   }
   for (double& r : cells.radius_all) r *= 1.02;
   if (d_.near_singular) cells.x_all = allgather_coeffs(x, d_.p, comm_);
   return cells;
 }
 
-Density VelocitySolver::density(const Cells& cells, Layer layer, std::vector<sh::ShVector> coeffs, const std::vector<Points>& on_p,
-                                const std::vector<double>& scale) const {
+Density VelocitySolver::density(const Cells& cells, Layer layer, std::vector<sh::ShVector> coeffs,
+                                const std::vector<Points>& on_p, const std::vector<double>& scale) const {
   using detail::grid_bit;
   const std::size_t nc = coeffs.size();
   const unsigned grids = grids_;
@@ -214,8 +227,9 @@ Density VelocitySolver::density(const Cells& cells, Layer layer, std::vector<sh:
 }
 
 std::vector<Points> VelocitySolver::layer_potential(const Cells& cells, const Density& density) const {
-  const detail::Context ctx{kernel_, d_, tp_, tq_, tnear_, tw_, singular_,
-                            d_.pair_cutoff && kernel_.spectral_smooth() ? kernel_.spectral_smooth()->cutoff() : 0.0};
+  const detail::Context ctx{
+      kernel_, d_,  tp_,       tq_,
+      tnear_,  tw_, singular_, d_.pair_cutoff && kernel_.spectral_smooth() ? kernel_.spectral_smooth()->cutoff() : 0.0};
   std::vector<Points> u(cells.on_p.size());
   for (const auto& t : terms_) t->prepare(ctx, cells, density);
   for (std::size_t i = 0; i < u.size(); ++i) {
@@ -239,7 +253,8 @@ void VelocitySolver::apply(const Cells& cells, const double* xa, double* ya) con
   for (std::size_t i = 0; i < nc; ++i) {
     const Points own = cells.body[i].rigid ? Points(0.5 * u[i] + rigid_projection(cells, i, u[i]))
                                            : Points(0.5 * (1.0 + cells.body[i].lambda) * u[i]);
-    Eigen::Map<Points>(ya + i * 3 * cells.npts_p, cells.npts_p, 3) = cells.body[i].rigid ? Points(own + dl[i]) : Points(own - dl[i]);
+    Eigen::Map<Points>(ya + i * 3 * cells.npts_p, cells.npts_p, 3) =
+        cells.body[i].rigid ? Points(own + dl[i]) : Points(own - dl[i]);
   }
 }
 

@@ -26,7 +26,7 @@ bool newton(const sh::ShVector& x, const Eigen::Vector3d& t, double& th, double&
     Eigen::Matrix2d Gn;  // Gauss-Newton fallback when the Hessian is not positive definite
     Gn << d.x_t.dot(d.x_t), d.x_t.dot(d.x_p), d.x_t.dot(d.x_p), d.x_p.dot(d.x_p);
     Eigen::Vector2d step = (H.determinant() > 0 && H(0, 0) > 0) ? Eigen::Vector2d(H.ldlt().solve(-g))
-                                                                 : Eigen::Vector2d(Gn.ldlt().solve(-g));
+                                                                : Eigen::Vector2d(Gn.ldlt().solve(-g));
     const double lim = 0.3;  // keep Newton local
     if (step.norm() > lim) step *= lim / step.norm();
     th += step[0];
@@ -146,8 +146,10 @@ double min_signed_distance(const sh::ShVector& a, const sh::ShVector& b, int q, 
         const ClosestPoint cp = closest_point(b, sh::evaluate(fa, t1, p1) + shift, c_best.theta, c_best.phi, &b_rot);
         if (cp.converged && cp.distance < c_next.distance) t_next = t1, p_next = p1, c_next = cp;
       }
-    if (c_next.distance < c_best.distance) th = t_next, ph = p_next, c_best = c_next;
-    else h *= 0.3;
+    if (c_next.distance < c_best.distance)
+      th = t_next, ph = p_next, c_best = c_next;
+    else
+      h *= 0.3;
   }
   return c_best.distance;
 }
@@ -172,8 +174,10 @@ double extreme_coordinate(const sh::ShVector& x, int axis, int sign, int q) {
         const double v = sign * sh::evaluate(f, t1, p1)[axis];
         if (v > v_next) t_next = t1, p_next = p1, v_next = v;
       }
-    if (v_next > best) th = t_next, ph = p_next, best = v_next;
-    else h *= 0.5;
+    if (v_next > best)
+      th = t_next, ph = p_next, best = v_next;
+    else
+      h *= 0.5;
   }
   return sign * best;
 }

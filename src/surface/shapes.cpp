@@ -82,7 +82,8 @@ sh::ShVector mapped(const sh::ShVector& x, const std::function<Eigen::Vector3d(c
 sh::ShVector smoothly_deformed(const sh::ShVector& x, double a) {
   return mapped(x, [a](const Eigen::Vector3d& v) {
     return Eigen::Vector3d(v.x() + a * (std::sin(1.3 * v.y() + 0.2) + 0.8 * v.x()),
-                           v.y() + a * (std::cos(0.7 * v.x()) - 1.0 - 0.4 * v.y()), v.z() + a * std::sin(v.x() + v.y()));
+                           v.y() + a * (std::cos(0.7 * v.x()) - 1.0 - 0.4 * v.y()),
+                           v.z() + a * std::sin(v.x() + v.y()));
   });
 }
 
@@ -105,8 +106,7 @@ sh::ShVector ellipsoid_radial(int p, double a, double b, double c) {
 }
 
 sh::ShVector evans_fung(int p, double h) {
-  require(p >= 5, "the Evans-Fung RBC shape needs spherical-harmonic order p >= 5 (got " +
-                      std::to_string(p) + ")");
+  require(p >= 5, "the Evans-Fung RBC shape needs spherical-harmonic order p >= 5 (got " + std::to_string(p) + ")");
   return from_function(p, [=](double t, double f) {
     const double s2 = std::sin(t) * std::sin(t);
     const double z = 0.5 * h * std::cos(t) * (ef_c0 + ef_c2 * s2 + ef_c4 * s2 * s2);
@@ -140,8 +140,9 @@ double evans_fung_reduced_volume(double h) {
 }
 
 sh::ShVector rbc_reference(int p, double nu) {
-  require(nu >= 0.3 && nu <= 0.74, "RBC reduced volume must lie in [0.3, 0.74] (got " + std::to_string(nu) +
-                                       "); the Evans-Fung family reaches at most 0.743, use a capsule for rounder cells");
+  require(nu >= 0.3 && nu <= 0.74,
+          "RBC reduced volume must lie in [0.3, 0.74] (got " + std::to_string(nu) +
+              "); the Evans-Fung family reaches at most 0.743, use a capsule for rounder cells");
   // nu(h) increases monotonically on [0.01, 2], from 0.01 to 0.7430 (its maximum, near h = 2.05)
   const double h = bisect([&](double x) { return evans_fung_reduced_volume(x) - nu; }, 0.01, 2.0);
   double A, V;
@@ -178,8 +179,7 @@ double ellipsoid_area(double a, double b, double c) {
   const double k2 = a * a * (b * b - c * c) / (b * b * (a * a - c * c));
   const double k = std::sqrt(std::clamp(k2, 0.0, 1.0));
   const double sp = std::sin(phi), cp = std::cos(phi);
-  return 2.0 * pi * c * c +
-         2.0 * pi * a * b / sp * (std::ellint_2(k, phi) * sp * sp + std::ellint_1(k, phi) * cp * cp);
+  return 2.0 * pi * c * c + 2.0 * pi * a * b / sp * (std::ellint_2(k, phi) * sp * sp + std::ellint_1(k, phi) * cp * cp);
 }
 
 }  // namespace bics::surface::shapes

@@ -27,8 +27,7 @@ Surface::Surface(const sh::ShTransform& tr, const sh::ShVector& x) : tr_(&tr), x
   F_ = dot(xt_, xp_);
   G_ = dot(xp_, xp_);
   // cross product x_t x x_p
-  GridVector c{xt_[1] * xp_[2] - xt_[2] * xp_[1], xt_[2] * xp_[0] - xt_[0] * xp_[2],
-               xt_[0] * xp_[1] - xt_[1] * xp_[0]};
+  GridVector c{xt_[1] * xp_[2] - xt_[2] * xp_[1], xt_[2] * xp_[0] - xt_[0] * xp_[2], xt_[0] * xp_[1] - xt_[1] * xp_[0]};
   const GridField W = dot(c, c).sqrt();
   W2_ = W * W;
   for (int k = 0; k < 3; ++k) n_[k] = c[k] / W;

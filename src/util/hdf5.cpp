@@ -34,7 +34,8 @@ std::optional<std::vector<double>> read_doubles(hid_t loc, const char* name) {
   if (ds < 0) return std::nullopt;
   const hid_t space = H5Dget_space(ds);
   hsize_t n = 0;
-  const bool one_dim = space >= 0 && H5Sget_simple_extent_ndims(space) == 1 && H5Sget_simple_extent_dims(space, &n, nullptr) == 1;
+  const bool one_dim =
+      space >= 0 && H5Sget_simple_extent_ndims(space) == 1 && H5Sget_simple_extent_dims(space, &n, nullptr) == 1;
   std::vector<double> v(one_dim ? n : 0);
   const bool ok = one_dim && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0;
   if (space >= 0) H5Sclose(space);

@@ -16,7 +16,9 @@ std::vector<T> allgather_as(const T* data, int n, MPI_Datatype type, MPI_Comm co
 }
 }  // namespace
 
-std::vector<double> allgather(const double* data, int n, MPI_Comm comm) { return allgather_as(data, n, MPI_DOUBLE, comm); }
+std::vector<double> allgather(const double* data, int n, MPI_Comm comm) {
+  return allgather_as(data, n, MPI_DOUBLE, comm);
+}
 std::vector<int> allgather(const int* data, int n, MPI_Comm comm) { return allgather_as(data, n, MPI_INT, comm); }
 
 }  // namespace bics::mpi

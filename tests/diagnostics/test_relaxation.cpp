@@ -56,7 +56,8 @@ TEST_CASE("LimitEstimator: a noisy relaxation's limit within its error bar", "[d
     LimitEstimate stop;
     for (int i = 0; i <= 3000 && !stop.valid; ++i) {
       const double t = 0.1 * i;
-      est.add(t, Z + 0.4 * std::exp(-t / tau) + 0.003 * std::sin(2 * M_PI * t / 7.0) + 0.002 * std::sin(2 * M_PI * t / 17.3 + 1.0));
+      est.add(t, Z + 0.4 * std::exp(-t / tau) + 0.003 * std::sin(2 * M_PI * t / 7.0) +
+                     0.002 * std::sin(2 * M_PI * t / 17.3 + 1.0));
       if (i % 10 == 0) {
         const LimitEstimate e = est.update();
         if (e.valid && e.error <= accuracy * e.value) stop = e;

@@ -18,7 +18,8 @@ TEST_CASE("A checkpoint round trip keeps the state and the wall time exactly", "
   c.time = 12.345678901234;
   c.dt = 0.0123;
   c.step = 4711;
-  c.shapes = {surface::shapes::capsule_reference(6), surface::shapes::smoothly_deformed(surface::shapes::sphere(6), 0.1)};
+  c.shapes = {surface::shapes::capsule_reference(6),
+              surface::shapes::smoothly_deformed(surface::shapes::sphere(6), 0.1)};
   c.initial_volumes = {4.1, 4.2};
   c.initial_areas = {12.5, 12.6};
   c.wall_seconds = 3600.25;
@@ -66,7 +67,8 @@ TEST_CASE("A checkpoint keeps its run's definition and fails its checksum when a
   CHECK(r.format == io::kCheckpointFormat);
   CHECK(r.definition == c.definition);
   // the differences the resume check reports: changed, missing and added keys
-  const std::vector<std::pair<std::string, std::string>> scene = {{"domain.walls", "two"}, {"cell1.Ca", "0.25"}, {"cell2.Ca", "0.1"}};
+  const std::vector<std::pair<std::string, std::string>> scene = {
+      {"domain.walls", "two"}, {"cell1.Ca", "0.25"}, {"cell2.Ca", "0.1"}};
   const std::vector<std::string> d = io::definition_changes(r.definition, scene);
   REQUIRE(d.size() == 2);
   CHECK(d[0] == "cell1.Ca: the checkpoint has 0.10000000000000001, the scene 0.25");

@@ -4,12 +4,11 @@
 #include <random>
 
 #include "bics/kernels/blake.hpp"
-#include "support/stokeslet.hpp"
 #include "bics/sh/transform.hpp"
+#include "support/stokeslet.hpp"
 
 using namespace bics;
 using kernels::blake_tensor;
-
 
 TEST_CASE("Blake: zero on the wall, symmetric, divergence-free, free space far from the wall", "[kernels]") {
   std::mt19937 gen(1);
@@ -20,16 +19,19 @@ TEST_CASE("Blake: zero on the wall, symmetric, divergence-free, free space far f
       const Eigen::Vector3d y(xw + side * H(gen), U(gen), U(gen)), x(xw + side * H(gen), U(gen), U(gen));
       const Eigen::Vector3d on_wall(xw, U(gen), U(gen));
       CHECK(blake_tensor(on_wall, y, xw, side, false).cwiseAbs().maxCoeff() < 1e-13);
-      CHECK((blake_tensor(x, y, xw, side, false) - blake_tensor(y, x, xw, side, false).transpose()).cwiseAbs().maxCoeff() < 1e-12);
+      CHECK((blake_tensor(x, y, xw, side, false) - blake_tensor(y, x, xw, side, false).transpose())
+                .cwiseAbs()
+                .maxCoeff() < 1e-12);
       // div_x G = 0 (fourth-order central differences, h = 1e-3)
       const double e = 1e-3;
       Eigen::Vector3d div = Eigen::Vector3d::Zero();
       for (int a = 0; a < 3; ++a) {
         Eigen::Vector3d d = Eigen::Vector3d::Zero();
         d[a] = e;
-        const Eigen::Matrix3d g = (8.0 * (blake_tensor(x + d, y, xw, side, false) - blake_tensor(x - d, y, xw, side, false)) -
-                                   (blake_tensor(x + 2 * d, y, xw, side, false) - blake_tensor(x - 2 * d, y, xw, side, false))) /
-                                  (12.0 * e);
+        const Eigen::Matrix3d g =
+            (8.0 * (blake_tensor(x + d, y, xw, side, false) - blake_tensor(x - d, y, xw, side, false)) -
+             (blake_tensor(x + 2 * d, y, xw, side, false) - blake_tensor(x - 2 * d, y, xw, side, false))) /
+            (12.0 * e);
         div += g.row(a).transpose();  // d G_aj/dx_a
       }
       CHECK(div.norm() < 1e-7);
@@ -78,7 +80,8 @@ TEST_CASE("Blake: Stokes equations lap G = grad P, and the stress tensor's free-
   double err = 0, scale = 6 / std::pow(rh.norm(), 2);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) err = std::max(err, std::abs(T[i](j, k) + 6 * rh[i] * rh[j] * rh[k] / std::pow(rh.norm(), 5)));
+      for (int k = 0; k < 3; ++k)
+        err = std::max(err, std::abs(T[i](j, k) + 6 * rh[i] * rh[j] * rh[k] / std::pow(rh.norm(), 5)));
   CHECK(err < 1e-3 * scale);
 }
 
@@ -134,14 +137,16 @@ TEST_CASE("Blake: the Cartesian image sum equals the image tensors applied to th
   const int side[2] = {1, -1};
   kernels::Points x(40, 3), y(60, 3), q(60, 3);
   for (int i = 0; i < 40; ++i) x.row(i) << 0.499 * W * u(gen), 3.0 * u(gen), 3.0 * u(gen);
-  for (int i = 0; i < 60; ++i) y.row(i) << 0.499 * W * u(gen), 3.0 * u(gen), 3.0 * u(gen), q.row(i) << u(gen), u(gen), u(gen);
+  for (int i = 0; i < 60; ++i)
+    y.row(i) << 0.499 * W * u(gen), 3.0 * u(gen), 3.0 * u(gen), q.row(i) << u(gen), u(gen), u(gen);
   kernels::Points fast = kernels::Points::Zero(40, 3), ref = kernels::Points::Zero(40, 3);
   kernels::add_blake_image_stokeslets(x, y, q, fast, wall_x, side, 2);
   for (int t = 0; t < 40; ++t)
     for (int s = 0; s < 60; ++s)
       for (int w = 0; w < 2; ++w)
-        ref.row(t) += (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), wall_x[w], side[w], true) * q.row(s).transpose())
-                          .transpose();
+        ref.row(t) +=
+            (blake_tensor(x.row(t).transpose(), y.row(s).transpose(), wall_x[w], side[w], true) * q.row(s).transpose())
+                .transpose();
   const double err = (fast - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
   INFO("largest difference relative to the largest velocity " << err);
   CHECK(err < 1e-13);

@@ -8,8 +8,8 @@
 #include <random>
 
 #include "bics/kernels/blake.hpp"
-#include "support/stokeslet.hpp"
 #include "bics/kernels/two_wall.hpp"
+#include "support/stokeslet.hpp"
 
 using namespace bics;
 using kernels::TwoWallKernel;
@@ -59,7 +59,8 @@ TEST_CASE("Two walls: divergence-free, Stokes equations, and the stress kernel's
   const double W = 2.0, e = 1e-3;
   const TwoWallKernel G(W);
   const Eigen::Vector3d y(0.35, 0.1, -0.2);
-  for (const Eigen::Vector3d& x : {Eigen::Vector3d(-0.4, 0.5, 0.3), Eigen::Vector3d(0.6, -0.2, 0.9), Eigen::Vector3d(0.1, 0.1, -0.1)}) {
+  for (const Eigen::Vector3d& x :
+       {Eigen::Vector3d(-0.4, 0.5, 0.3), Eigen::Vector3d(0.6, -0.2, 0.9), Eigen::Vector3d(0.1, 0.1, -0.1)}) {
     auto d = [&](int a) {
       Eigen::Vector3d h = Eigen::Vector3d::Zero();
       h[a] = e;
@@ -105,7 +106,8 @@ TEST_CASE("Two walls: divergence-free, Stokes equations, and the stress kernel's
   }
 }
 
-TEST_CASE("Two walls: Hele-Shaw far field and the exp(-4.21239 rho/W) decay of the normal component", "[kernels][walls]") {
+TEST_CASE("Two walls: Hele-Shaw far field and the exp(-4.21239 rho/W) decay of the normal component",
+          "[kernels][walls]") {
   const double W = 2.0;
   const TwoWallKernel G(W);
   // far field for forces along the walls (docs/theory.md section 10): 12 x'(W-x') x0'(W-x0')/W^3 (2 rr/rho^2 - I)/rho^2
@@ -170,7 +172,8 @@ TEST_CASE("Two walls: the wall images summed in scalar form equal Blake's tensor
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 7; ++j) {
       const Eigen::Vector3d a = x.row(i).transpose(), b = y.row(j).transpose();
-      const Eigen::Matrix3d B = kernels::blake_tensor(a, b, -0.5 * W, 1, true) + kernels::blake_tensor(a, b, 0.5 * W, -1, true);
+      const Eigen::Matrix3d B =
+          kernels::blake_tensor(a, b, -0.5 * W, 1, true) + kernels::blake_tensor(a, b, 0.5 * W, -1, true);
       ref.row(i) += (B * q.row(j).transpose()).transpose();
     }
   const double d = (u - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
@@ -212,7 +215,8 @@ TEST_CASE("Two walls: the tabulated kernel against the exact one, bulk and near-
   CHECK(et <= tol);
 }
 
-TEST_CASE("Two walls: the tabulated kernel at 1e-8 near both walls and with the reduced far stencils", "[kernels][walls][slow]") {
+TEST_CASE("Two walls: the tabulated kernel at 1e-8 near both walls and with the reduced far stencils",
+          "[kernels][walls][slow]") {
   // Near both walls G is small (it vanishes on each) while its parts S, the two Blake images and
   // the remainder are not; the table keeps the relative accuracy there because what it holds
   // vanishes on the walls too. Far out (rho >= rho_stencil6, rho_stencil4) it is read with smaller
@@ -229,7 +233,8 @@ TEST_CASE("Two walls: the tabulated kernel at 1e-8 near both walls and with the 
   double e_near = 0, e_far = 0;
   for (int i = 0; i < 80; ++i) {
     const bool far = i >= 40;
-    const double rho = far ? t->rho_mid() + (t->rho_far() - t->rho_mid()) * u01(gen) : W * u01(gen), a = 2 * M_PI * u01(gen);
+    const double rho = far ? t->rho_mid() + (t->rho_far() - t->rho_mid()) * u01(gen) : W * u01(gen),
+                 a = 2 * M_PI * u01(gen);
     const int side = u01(gen) < 0.5 ? 1 : -1;
     double xt = near_wall(side), xs = near_wall(i % 2 ? side : -side);  // the same wall or opposite walls
     if (far && i % 3 == 0) xt = W * (u01(gen) - 0.5);
@@ -238,9 +243,9 @@ TEST_CASE("Two walls: the tabulated kernel at 1e-8 near both walls and with the 
     double& e = far ? e_far : e_near;
     e = std::max({e, g, s});
   }
-  INFO("max relative error of G and its stress kernel: near both walls " << e_near << ", far " << e_far << " (tolerance "
-                                                                         << tol << "; stencils of 6 and 4 nodes from rho = "
-                                                                         << t->rho_stencil6() << ", " << t->rho_stencil4() << ")");
+  INFO("max relative error of G and its stress kernel: near both walls "
+       << e_near << ", far " << e_far << " (tolerance " << tol
+       << "; stencils of 6 and 4 nodes from rho = " << t->rho_stencil6() << ", " << t->rho_stencil4() << ")");
   CHECK(e_near <= tol);
   CHECK(e_far <= tol);
 }
@@ -266,7 +271,8 @@ TEST_CASE("Two walls: the table is cached in HDF5 and read back identically", "[
   std::filesystem::remove(file);
 }
 
-TEST_CASE("Two walls: Faxen's third-order coefficient 0.418 from the Laplacian of the regular part", "[kernels][walls]") {
+TEST_CASE("Two walls: Faxen's third-order coefficient 0.418 from the Laplacian of the regular part",
+          "[kernels][walls]") {
   // 1/(drag ratio) = 1 + (3a/4) G'_zz + (a^3/8)(lap_x + lap_y) G'_zz + ... at the mid-plane; with
   // l = 1 the s^3 coefficient of Faxen's formula is (1/4) lap_x G'_zz (the two Laplacians are equal)
   const TwoWallKernel G(2.0);
@@ -282,7 +288,8 @@ TEST_CASE("Two walls: Faxen's third-order coefficient 0.418 from the Laplacian o
   CHECK(0.25 * lap == Approx(0.418).epsilon(1e-3));
 }
 
-TEST_CASE("Two walls in a periodic box: periodic and symmetric and equal to the direct image sum for a force pair", "[kernels][walls]") {
+TEST_CASE("Two walls in a periodic box: periodic and symmetric and equal to the direct image sum for a force pair",
+          "[kernels][walls]") {
   const double W = 3.0, Ly = 6.0, Lz = 8.0;
   kernels::TwoWallTable::Options o;
   o.tol = 1e-6;
@@ -290,8 +297,10 @@ TEST_CASE("Two walls in a periodic box: periodic and symmetric and equal to the 
   const kernels::PeriodicTwoWall G(base, Ly, Lz);
   const Eigen::Vector3d x(0.4, 0.3, -0.7), y1(-0.5, 1.1, 0.9), y2(0.2, -0.6, 1.4);
   const Eigen::Matrix3d g = G.tensor(x, y1, false);
-  CHECK((G.tensor(x + Eigen::Vector3d(0, Ly, 0), y1, false) - g).cwiseAbs().maxCoeff() < 1e-9 * g.cwiseAbs().maxCoeff());
-  CHECK((G.tensor(x + Eigen::Vector3d(0, 0, -2 * Lz), y1, false) - g).cwiseAbs().maxCoeff() < 1e-9 * g.cwiseAbs().maxCoeff());
+  CHECK((G.tensor(x + Eigen::Vector3d(0, Ly, 0), y1, false) - g).cwiseAbs().maxCoeff() <
+        1e-9 * g.cwiseAbs().maxCoeff());
+  CHECK((G.tensor(x + Eigen::Vector3d(0, 0, -2 * Lz), y1, false) - g).cwiseAbs().maxCoeff() <
+        1e-9 * g.cwiseAbs().maxCoeff());
   CHECK((G.tensor(y1, x, false).transpose() - g).cwiseAbs().maxCoeff() < 1e-8 * g.cwiseAbs().maxCoeff());
   // opposite forces along the walls at y1 and y2 (no net force) at different heights: their
   // Hele-Shaw dipoles A(x_t, x_s) F do not cancel, so the image sum converges only conditionally.
@@ -313,7 +322,8 @@ TEST_CASE("Two walls in a periodic box: periodic and symmetric and equal to the 
   };
   Eigen::Vector3d depol = Eigen::Vector3d::Zero();
   depol.tail<2>() = M_PI / (Ly * Lz) * (A(y1) - A(y2)) * F.tail<2>();
-  INFO("periodic " << u.transpose() << ", direct over a disk " << direct.transpose() << ", depolarization " << depol.transpose());
+  INFO("periodic " << u.transpose() << ", direct over a disk " << direct.transpose() << ", depolarization "
+                   << depol.transpose());
   CHECK((u - depol - direct).norm() < 1e-4 * u.norm());
   CHECK(depol.norm() > 1e-2 * u.norm());  // the convention matters at this level
   // the regular part at a coincident point: the unbounded gap's plus the images, with the same
@@ -331,7 +341,8 @@ TEST_CASE("Two walls in a periodic box: periodic and symmetric and equal to the 
   CHECK((r - images).cwiseAbs().maxCoeff() < 1e-4 * r.cwiseAbs().maxCoeff());
 }
 
-TEST_CASE("Two walls in a periodic box: the tabulated lattice sum and the image split match the direct sums", "[kernels][walls]") {
+TEST_CASE("Two walls in a periodic box: the tabulated lattice sum and the image split match the direct sums",
+          "[kernels][walls]") {
   const double W = 2.9, Ly = 18.0, Lz = 25.0;
   kernels::TwoWallTable::Options o;
   o.tol = 1e-6;
@@ -376,7 +387,8 @@ TEST_CASE("Two walls in a periodic box: the tabulated lattice sum and the image 
   CHECK(e < 1e-6);
 }
 
-TEST_CASE("Two walls in a periodic box: the stress kernel is the derivative of G, divergence-free, periodic", "[kernels][walls][slow]") {
+TEST_CASE("Two walls in a periodic box: the stress kernel is the derivative of G, divergence-free, periodic",
+          "[kernels][walls][slow]") {
   const double W = 3.0, Ly = 9.0, Lz = 16.0;
   kernels::TwoWallTable::Options o;
   o.tol = 1e-8;
@@ -437,8 +449,8 @@ TEST_CASE("Two walls in a periodic box: the stress kernel is the derivative of G
       eper = std::max(eper, (Ts[i] + Tn[i] - Tf[i]).cwiseAbs().maxCoeff());
       esum = std::max(esum, (Tf[i] - Tb[i] - T[i]).cwiseAbs().maxCoeff());
     }
-    INFO("y = " << y.transpose() << ", x = " << x.transpose() << ": scale " << scale << ", gradient " << egrad << ", pressure "
-                << epress << ", divergence " << ediv << ", periodicity " << eper << ", sum " << esum);
+    INFO("y = " << y.transpose() << ", x = " << x.transpose() << ": scale " << scale << ", gradient " << egrad
+                << ", pressure " << epress << ", divergence " << ediv << ", periodicity " << eper << ", sum " << esum);
     CHECK(egrad < 1e-6 * scale);
     CHECK(epress < 1e-6 * scale);
     CHECK(ediv < 1e-5 * scale);

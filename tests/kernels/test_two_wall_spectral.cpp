@@ -52,7 +52,7 @@ TEST_CASE("Two-wall spectral: the periodic smooth part against the tabulated eva
     if (n % 4 == 1) x[0] = (u(rng) < 0 ? -1 : 1) * wall(rng) * W;
     if (n % 4 == 2) x[0] = -wall(rng) * W, y[0] = (n % 8 == 2 ? -1 : 1) * wall(rng) * W;
     if (n % 4 == 3) x[2] = 17.5, y[2] = -17.0, y[1] = x[1] + 3 * u(rng);  // 1.5 apart across z = +-18
-    if (n % 4 == 3) y[2] += Lz;  // the nearest image
+    if (n % 4 == 3) y[2] += Lz;                                           // the nearest image
     pairs.emplace_back(x, y);
   }
   for (double tol : {1e-6, 1e-8, 1e-10}) {
@@ -88,7 +88,8 @@ TEST_CASE("Two-wall spectral: periodic and reciprocal", "[kernels][spectral]") {
   CHECK((sp.smooth_tensor(y, x).transpose() - g).cwiseAbs().maxCoeff() < 1e-12 * g.cwiseAbs().maxCoeff());
 }
 
-TEST_CASE("Two-wall spectral: the fast sum over many points against the pairs' direct sums", "[kernels][spectral][slow]") {
+TEST_CASE("Two-wall spectral: the fast sum over many points against the pairs' direct sums",
+          "[kernels][spectral][slow]") {
   // two clusters like two cells 5.6 R apart along the flow, one near a wall; the sum of the
   // per-pair smooth part (mode by mode) as the reference
   const double W = 3.0, Ly = 18.0, Lz = 36.0;
@@ -116,7 +117,8 @@ TEST_CASE("Two-wall spectral: the fast sum over many points against the pairs' d
     const TwoWallSpectral sp(W, cs.Ly, cs.Lz, o);
     Points ref = Points::Zero(n, 3);
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) ref.row(i) += (sp.smooth_tensor(p.row(i).transpose(), p.row(j).transpose()) * q.row(j).transpose()).transpose();
+      for (int j = 0; j < n; ++j)
+        ref.row(i) += (sp.smooth_tensor(p.row(i).transpose(), p.row(j).transpose()) * q.row(j).transpose()).transpose();
     const TwoWallSpectralSum sum(sp, tol);
     Points got = Points::Zero(n, 3);
     sum.add_periodic(p, p, q, got);

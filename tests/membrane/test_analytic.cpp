@@ -16,9 +16,7 @@ namespace shapes = surface::shapes;
 constexpr double pi = std::numbers::pi;
 
 namespace {
-double max_norm(const sh::GridVector& f) {
-  return (f[0].square() + f[1].square() + f[2].square()).sqrt().maxCoeff();
-}
+double max_norm(const sh::GridVector& f) { return (f[0].square() + f[1].square() + f[2].square()).sqrt().maxCoeff(); }
 }  // namespace
 
 TEST_CASE("Isotropic inflation of a sphere: closed-form Skalak and neo-Hookean tensions", "[membrane]") {
@@ -32,8 +30,10 @@ TEST_CASE("Isotropic inflation of a sphere: closed-form Skalak and neo-Hookean t
     const double Tsk = Gs * (s * s - 1 + C * s * s * (std::pow(s, 4) - 1)), Tnh = Gs * (1 - std::pow(s, -6));
     for (int which = 0; which < 2; ++which) {
       Membrane mem(X, 2 * p);
-      if (which == 0) mem.add(std::make_unique<SkalakLaw>(Gs, C));
-      else mem.add(std::make_unique<NeoHookeanLaw>(Gs));
+      if (which == 0)
+        mem.add(std::make_unique<SkalakLaw>(Gs, C));
+      else
+        mem.add(std::make_unique<NeoHookeanLaw>(Gs));
       const double T = which == 0 ? Tsk : Tnh;
       const surface::Surface cur(mem.evaluation_transform(), x);
       const sh::GridVector f = mem.load_on_grid(x);
@@ -48,7 +48,8 @@ TEST_CASE("Isotropic inflation of a sphere: closed-form Skalak and neo-Hookean t
       for (int c = 0; c < 3; ++c) errc = std::max(errc, (fg[c] + 2 * T / s * cur.normal()[c]).abs().maxCoeff());
       CHECK(errc < 1e-12 * std::abs(T));
       const double I1 = 2 * s * s - 2, I2 = std::pow(s, 4) - 1;
-      const double Wd = which == 0 ? Gs / 4 * (I1 * I1 + 2 * I1 - 2 * I2 + C * I2 * I2) : Gs / 2 * (I1 - 1 + 1 / (I2 + 1));
+      const double Wd =
+          which == 0 ? Gs / 4 * (I1 * I1 + 2 * I1 - 2 * I2 + C * I2 * I2) : Gs / 2 * (I1 - 1 + 1 / (I2 + 1));
       CHECK(mem.energy(x) == Approx(4 * pi * Wd).epsilon(1e-13));
     }
   }

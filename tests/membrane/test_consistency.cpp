@@ -28,7 +28,8 @@ double mismatch(int p, int q, const std::function<sh::ShVector(int)>& ref, doubl
   mem.add(make());
   const double e = 2e-4;  // 4th-order central difference: truncation ~e^4, round-off ~1e-16/e
   const double dE = (8.0 * (mem.energy(test::axpy(x, e, v)) - mem.energy(test::axpy(x, -e, v))) -
-                     (mem.energy(test::axpy(x, 2 * e, v)) - mem.energy(test::axpy(x, -2 * e, v)))) / (12.0 * e);
+                     (mem.energy(test::axpy(x, 2 * e, v)) - mem.energy(test::axpy(x, -2 * e, v)))) /
+                    (12.0 * e);
   const sh::ShTransform& tq = mem.evaluation_transform();
   const surface::Surface s(tq, x);
   const sh::GridVector f = mem.load_on_grid(x);
@@ -63,29 +64,36 @@ auto rbc = [](int p) { return shapes::rbc_reference(p, 0.64); };
 
 TEST_CASE("Skalak load is the variational derivative of its energy", "[membrane]") {
   for (double C : {1.0, 10.0, 200.0}) {
-    check_spectral("capsule, Skalak C = " + std::to_string(C), capsule, 0.1,
-                   [C] { return std::make_unique<SkalakLaw>(1.0, C); }, 4, 24, 1e-9, -0.2);
-    check_spectral("rbc, Skalak C = " + std::to_string(C), rbc, 0.1,
-                   [C] { return std::make_unique<SkalakLaw>(1.0, C); }, 8, 32, 1e-7, -0.2);
+    check_spectral(
+        "capsule, Skalak C = " + std::to_string(C), capsule, 0.1, [C] { return std::make_unique<SkalakLaw>(1.0, C); },
+        4, 24, 1e-9, -0.2);
+    check_spectral(
+        "rbc, Skalak C = " + std::to_string(C), rbc, 0.1, [C] { return std::make_unique<SkalakLaw>(1.0, C); }, 8, 32,
+        1e-7, -0.2);
   }
 }
 
 TEST_CASE("Neo-Hookean load is the variational derivative of its energy", "[membrane]") {
-  check_spectral("capsule, NH", capsule, 0.1, [] { return std::make_unique<NeoHookeanLaw>(1.0); }, 4, 24, 1e-9, -0.2);
-  check_spectral("rbc, NH", rbc, 0.1, [] { return std::make_unique<NeoHookeanLaw>(1.0); }, 8, 32, 1e-7, -0.2);
+  check_spectral(
+      "capsule, NH", capsule, 0.1, [] { return std::make_unique<NeoHookeanLaw>(1.0); }, 4, 24, 1e-9, -0.2);
+  check_spectral(
+      "rbc, NH", rbc, 0.1, [] { return std::make_unique<NeoHookeanLaw>(1.0); }, 8, 32, 1e-7, -0.2);
 }
 
 TEST_CASE("Helfrich load is the variational derivative of its energy", "[membrane]") {
   for (double c0 : {0.0, 1.5}) {
-    check_spectral("capsule, bending c0 = " + std::to_string(c0), capsule, 0.1,
-                   [c0] { return std::make_unique<HelfrichLaw>(1.0, c0); }, 4, 24, 1e-9, -0.2);
-    check_spectral("rbc, bending c0 = " + std::to_string(c0), rbc, 0.1,
-                   [c0] { return std::make_unique<HelfrichLaw>(1.0, c0); }, 8, 24, 1e-8, -0.2);
+    check_spectral(
+        "capsule, bending c0 = " + std::to_string(c0), capsule, 0.1,
+        [c0] { return std::make_unique<HelfrichLaw>(1.0, c0); }, 4, 24, 1e-9, -0.2);
+    check_spectral(
+        "rbc, bending c0 = " + std::to_string(c0), rbc, 0.1, [c0] { return std::make_unique<HelfrichLaw>(1.0, c0); }, 8,
+        24, 1e-8, -0.2);
   }
 }
 
 TEST_CASE("Surface-tension load is the variational derivative of sigma A", "[membrane]") {
-  check_spectral("capsule, tension", capsule, 0.1, [] { return std::make_unique<SurfaceTensionLaw>(1.0); }, 4, 24,
-                 1e-9, -0.2);
-  check_spectral("rbc, tension", rbc, 0.1, [] { return std::make_unique<SurfaceTensionLaw>(1.0); }, 8, 24, 1e-8, -0.2);
+  check_spectral(
+      "capsule, tension", capsule, 0.1, [] { return std::make_unique<SurfaceTensionLaw>(1.0); }, 4, 24, 1e-9, -0.2);
+  check_spectral(
+      "rbc, tension", rbc, 0.1, [] { return std::make_unique<SurfaceTensionLaw>(1.0); }, 8, 24, 1e-8, -0.2);
 }

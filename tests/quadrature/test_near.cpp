@@ -62,7 +62,8 @@ TEST_CASE("Near-singular single and double layers close to a sphere", "[quadratu
         ep = std::max(ep, (up.row(k).transpose() - ex).norm());
         ed = std::max(ed, ud.row(k).norm());
       }
-      report << "q = " << qn << ", d = " << d << ": near " << es << " (smooth rule alone " << ep << "), double layer " << ed << "\n";
+      report << "q = " << qn << ", d = " << d << ": near " << es << " (smooth rule alone " << ep << "), double layer "
+             << ed << "\n";
       INFO(report.str());
       CHECK(es < (which == 0 ? 1e-4 : 1e-5));
       CHECK(ed < 5e-6);

@@ -43,13 +43,17 @@ TEST_CASE("Single layer on a sphere: uniform, rotational and normal densities", 
     const surface::Surface s(tr, shapes::sphere(p, a, Eigen::Vector3d(0.3, -0.1, 0.2)));
     const Eigen::Vector3d c(0.3, -0.1, 0.2), U(0.4, -1.1, 0.7), e(0.2, 0.5, -0.9);
     // translating rigid sphere: uniform traction 3U/(2a) gives velocity U (drag 6 pi a U)
-    const Points u = sq.single_layer(s, density(s, [&](const Eigen::Vector3d&) { return Eigen::Vector3d(1.5 * U / a); }));
+    const Points u =
+        sq.single_layer(s, density(s, [&](const Eigen::Vector3d&) { return Eigen::Vector3d(1.5 * U / a); }));
     CHECK(max_row_error(u, field_points(s, [&](const Eigen::Vector3d&) { return U; })) < 1e-10);
     // rotating rigid sphere: density 3 (e x (x - c))/a gives velocity e x (x - c) (torque 8 pi a^3 e)
-    const Points ur = sq.single_layer(s, density(s, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(3.0 / a * e.cross(x - c)); }));
-    CHECK(max_row_error(ur, field_points(s, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(e.cross(x - c)); })) < 1e-10);
+    const Points ur = sq.single_layer(
+        s, density(s, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(3.0 / a * e.cross(x - c)); }));
+    CHECK(max_row_error(
+              ur, field_points(s, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(e.cross(x - c)); })) < 1e-10);
     // normal density: zero velocity on the sphere
-    const Points un = sq.single_layer(s, density(s, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d((x - c) / a); }));
+    const Points un =
+        sq.single_layer(s, density(s, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d((x - c) / a); }));
     CHECK(un.rowwise().norm().maxCoeff() < 1e-10);
   }
 }
@@ -73,7 +77,9 @@ TEST_CASE("On-surface quadrature converges spectrally on an ellipsoid and an RBC
   // Smooth density; the velocity, analyzed on each grid, is compared at fixed points with a finer
   // reference. Rotated grid: q = p for the ellipsoid; q = 2p for the RBC, whose rim needs the finer
   // rotated grid (measured with q = p at p = 24: 2e-5 single, 7e-4 double layer).
-  auto g = [](const Eigen::Vector3d& x) { return Eigen::Vector3d(1.0 + 0.3 * x.y(), std::sin(x.x()), 0.5 * x.z() * x.z()); };
+  auto g = [](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(1.0 + 0.3 * x.y(), std::sin(x.x()), 0.5 * x.z() * x.z());
+  };
   struct Case {
     std::string name;
     std::function<sh::ShVector(int)> make;

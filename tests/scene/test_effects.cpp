@@ -39,16 +39,19 @@ TEST_CASE("Terms a scene does not need are never evaluated", "[scene]") {
   const int k2 = log::count("KernelTwoWall"), k2t = log::count("KernelTwoWallTable");
   const int skalak = log::count("MembraneSkalak"), bend = log::count("MembraneBending");
   advance(one, 2);
-  CHECK(log::count("GMRES") == gm);                // lambda = 1: no linear solve
-  CHECK(log::count("KernelFreeSpace") == kf);      // one cell: no cell-cell interaction
-  CHECK(log::count("KernelOneWall") == kw);        // no walls: no wall kernel
+  CHECK(log::count("GMRES") == gm);            // lambda = 1: no linear solve
+  CHECK(log::count("KernelFreeSpace") == kf);  // one cell: no cell-cell interaction
+  CHECK(log::count("KernelOneWall") == kw);    // no walls: no wall kernel
   CHECK(log::count("KernelTwoWall") == k2);
   CHECK(log::count("KernelTwoWallTable") == k2t);  // and no table built
   CHECK(log::count("MembraneSkalak") == skalak);   // a drop has no elastic membrane
   CHECK(log::count("MembraneBending") == bend);
   // and they are evaluated when asked for
-  advance(numerics + "[domain]\nwalls = \"one\"\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 2.0\ncenter = [2, 0, 0]\n"
-                     "[[cell]]\nmodel = \"capsule\"\nCa = 0.2\nbending = 0.01\ncenter = [2, 0, 3]\n", 1);
+  advance(
+      numerics +
+          "[domain]\nwalls = \"one\"\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 2.0\ncenter = [2, 0, 0]\n"
+          "[[cell]]\nmodel = \"capsule\"\nCa = 0.2\nbending = 0.01\ncenter = [2, 0, 3]\n",
+      1);
   CHECK(log::count("GMRES") > gm);
   CHECK(log::count("KernelOneWall") > kw);
   CHECK(log::count("MembraneSkalak") > skalak);

@@ -33,8 +33,10 @@ std::string mutate(const std::string& text, std::mt19937_64& gen) {
   if (l.empty()) return text;
   auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(gen); };
   static const std::vector<std::string> values = {
-      "nan", "inf", "-inf", "1e308", "-1e308", "0", "-1", "1e-320", "\"text\"", "true", "[1, 2]", "[]", "{}", "[nan, 0, 0]",
-      "[1e300, 0, 0]", "2147483648", "-2147483649", "3.5", "\"\"", "[0, 0]", "[\"a\", 0, 0]", "1979-05-27", "0x10"};
+      "nan",  "inf",         "-inf",          "1e308",      "-1e308",      "0",
+      "-1",   "1e-320",      "\"text\"",      "true",       "[1, 2]",      "[]",
+      "{}",   "[nan, 0, 0]", "[1e300, 0, 0]", "2147483648", "-2147483649", "3.5",
+      "\"\"", "[0, 0]",      "[\"a\", 0, 0]", "1979-05-27", "0x10"};
   const int kind = int(pick(8));
   const std::size_t i = pick(l.size());
   const auto eq = l[i].find('=');
@@ -62,8 +64,10 @@ std::string mutate(const std::string& text, std::mt19937_64& gen) {
       break;
     }
     default:  // a table header duplicated or cut
-      if (!l[i].empty() && l[i][0] == '[') l[i] = l[i].substr(0, l[i].size() / 2);
-      else l.insert(l.begin() + long(i), "[numerics]");
+      if (!l[i].empty() && l[i][0] == '[')
+        l[i] = l[i].substr(0, l[i].size() / 2);
+      else
+        l.insert(l.begin() + long(i), "[numerics]");
   }
   return join(l);
 }
@@ -98,7 +102,9 @@ TEST_CASE("Scene fuzzer: every mutation of a shipped scene is valid or one clear
       CHECK(m.rfind(name, 0) == 0);  // it names the file
       ++refused;
     } catch (const std::exception& e) {
-      FAIL("case " << c << " of " << name << " threw a " << typeid(e).name() << " (not bics::Error): " << e.what() << "\n" << t);
+      FAIL("case " << c << " of " << name << " threw a " << typeid(e).name() << " (not bics::Error): " << e.what()
+                   << "\n"
+                   << t);
     }
   }
   std::printf("scene fuzzer: %d cases, %d valid, %d refused with one clear error\n", cases, valid, refused);

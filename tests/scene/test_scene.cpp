@@ -45,7 +45,8 @@ kappa_alpha_over_kappa_s = 200
 }
 
 TEST_CASE("Scene: unknown keys get a did-you-mean with file and line", "[scene]") {
-  CHECK_THROWS_WITH(parse("[flow]\nshear_rat = 2.0\n" + capsule), Contains("test.toml:2:") && Contains("did you mean 'shear_rate'"));
+  CHECK_THROWS_WITH(parse("[flow]\nshear_rat = 2.0\n" + capsule),
+                    Contains("test.toml:2:") && Contains("did you mean 'shear_rate'"));
   CHECK_THROWS_WITH(parse("[numerix]\np = 8\n" + capsule), Contains("did you mean 'numerics'"));
   CHECK_THROWS_WITH(parse(capsule + "centre = [0, 0, 0]\n"), Contains("did you mean 'center'"));
 }
@@ -59,7 +60,8 @@ TEST_CASE("Scene: wrong types and out-of-range values name the key and the allow
   CHECK_THROWS_WITH(parse("[domain]\nwalls = \"three\"\n" + capsule), Contains("[domain] walls"));
   CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"euler\"\n" + capsule), Contains("\"rk4\""));
   CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\n"), Contains("needs its capillary number"));
-  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"rigid\"\nCa = 0.1\n"), Contains("rigid particle has no capillary number"));
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"rigid\"\nCa = 0.1\n"),
+                    Contains("rigid particle has no capillary number"));
   CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa = 0.1\nCa_shen2018 = 0.05\n"), Contains("not both"));
   CHECK_THROWS_WITH(parse("[domain]\n"), Contains("no [[cell]]"));
   CHECK_THROWS_WITH(parse("[domain\nwalls = 1\n"), Contains("not valid TOML"));
@@ -67,7 +69,8 @@ TEST_CASE("Scene: wrong types and out-of-range values name the key and the allow
                     Contains("[numerics] precondition_every: applies to the semi-implicit integrators only"));
   CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"ros2\"\nprecondition_every = -1\n" + capsule),
                     Contains("out of range"));
-  CHECK_THROWS_WITH(parse("[output]\ncheckpoints_kept = -1\n" + capsule), Contains("checkpoints_kept") && Contains("out of range"));
+  CHECK_THROWS_WITH(parse("[output]\ncheckpoints_kept = -1\n" + capsule),
+                    Contains("checkpoints_kept") && Contains("out of range"));
   CHECK_THROWS_WITH(parse("[output]\ncheckpoints_kept = 1.5\n" + capsule), Contains("checkpoints_kept"));
 }
 
@@ -82,7 +85,8 @@ TEST_CASE("Scene: the checkpoints kept, two by default, all with 0, and said", "
 TEST_CASE("Scene: the semi-implicit integrators and their preconditioner are resolved and printed", "[scene]") {
   const scene::Scene s = parse("[numerics]\nintegrator = \"ros2\"\n" + capsule);
   CHECK(s.numerics.precondition_every == 20);
-  CHECK_THAT(scene::describe(s), Contains("integrator ros2") && Contains("per-cell preconditioner rebuilt every 20 steps"));
+  CHECK_THAT(scene::describe(s),
+             Contains("integrator ros2") && Contains("per-cell preconditioner rebuilt every 20 steps"));
   // the stages' GMRES: 1e-8 unless given, said among the active effects (not "no linear solve")
   CHECK(s.numerics.gmres_rtol == 1e-8);
   CHECK(scene::simulation_options(s).semi.gmres_rtol == 1e-8);
@@ -99,7 +103,8 @@ TEST_CASE("Scene: the semi-implicit integrators and their preconditioner are res
   const scene::Scene vc = parse("[numerics]\nintegrator = \"ros2\"\nvolume_correction = 1e-4\n" + capsule);
   CHECK(scene::simulation_options(vc).volume_correction_above == 1e-4);
   CHECK_THAT(scene::describe(vc), Contains("volume corrected above |dV/V0| = 0.0001"));
-  CHECK_THROWS_WITH(parse("[numerics]\nvolume_correction = 0.1\n" + capsule), Contains("[numerics] volume_correction") && Contains("out of range"));
+  CHECK_THROWS_WITH(parse("[numerics]\nvolume_correction = 0.1\n" + capsule),
+                    Contains("[numerics] volume_correction") && Contains("out of range"));
   CHECK_THROWS_WITH(parse("[numerics]\nintegrator = \"ros2\"\n[[cell]]\nmodel = \"rigid\"\n"),
                     Contains("deformable cells with viscosity_ratio 1 only"));
 }
@@ -115,25 +120,31 @@ TEST_CASE("Scene: a physical viscosity or radius in the wrong unit is refused wi
 }
 
 TEST_CASE("Scene: the old key Ca_seed is refused with its new name", "[scene]") {
-  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa_seed = 0.05\n"), Contains("test.toml:3") && Contains("now called Ca_shen2018"));
+  CHECK_THROWS_WITH(parse("[[cell]]\nmodel = \"capsule\"\nCa_seed = 0.05\n"),
+                    Contains("test.toml:3") && Contains("now called Ca_shen2018"));
   CHECK(parse("[[cell]]\nmodel = \"capsule\"\nCa_shen2018 = 0.05\n").cells[0].Ca == Approx(0.15));
 }
 
 TEST_CASE("Scene: cells crossing a wall and overlapping cells are refused with the fix", "[scene]") {
-  CHECK_THROWS_WITH(parse("[domain]\nwalls = \"one\"\nwall = 0.0\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [0.5, 0, 0]\n"),
-                    Contains("reaches x = -0.5") && Contains("move its center to x >= 1.02"));
+  CHECK_THROWS_WITH(
+      parse("[domain]\nwalls = \"one\"\nwall = 0.0\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [0.5, 0, 0]\n"),
+      Contains("reaches x = -0.5") && Contains("move its center to x >= 1.02"));
   CHECK_NOTHROW(parse("[domain]\nwalls = \"one\"\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [1.2, 0, 0]\n"));
   // the exact surface, not its grid points: a sphere touching the wall, and at odd p one 0.005 R
   // into it (its grid points, none at the pole, all lie outside), are refused; 0.03 R away it is valid
-  const std::string wall = "[domain]\nwalls = \"one\"\nwall = 0.0\n[numerics]\np = 5\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [";
+  const std::string wall =
+      "[domain]\nwalls = \"one\"\nwall = 0.0\n[numerics]\np = 5\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [";
   CHECK_THROWS_WITH(parse(wall + "1.0, 0, 0]\n"), Contains("closer than 0.02 R to the wall"));
   CHECK_THROWS_WITH(parse(wall + "0.995, 0, 0]\n"), Contains("reaches x = -0.005"));
   CHECK_NOTHROW(parse(wall + "1.03, 0, 0]\n"));
-  const std::string gap = "[domain]\nwalls = \"two\"\ngap = 3.0\n[numerics]\np = 5\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [";
-  CHECK_THROWS_WITH(parse(gap + "0.495, 0, 0]\n"), Contains("spans x = -0.505 ... 1.495") && Contains("closer than 0.02 R to a wall"));
+  const std::string gap =
+      "[domain]\nwalls = \"two\"\ngap = 3.0\n[numerics]\np = 5\n[[cell]]\nmodel = \"drop\"\nCa = 0.1\ncenter = [";
+  CHECK_THROWS_WITH(parse(gap + "0.495, 0, 0]\n"),
+                    Contains("spans x = -0.505 ... 1.495") && Contains("closer than 0.02 R to a wall"));
   CHECK_NOTHROW(parse(gap + "0.47, 0, 0]\n"));
-  const std::string two = "[[cell]]\nmodel = \"capsule\"\nCa = 0.1\ncenter = [0, 0, 0]\n"
-                          "[[cell]]\nmodel = \"capsule\"\nCa = 0.1\ncenter = [0, 0, ";
+  const std::string two =
+      "[[cell]]\nmodel = \"capsule\"\nCa = 0.1\ncenter = [0, 0, 0]\n"
+      "[[cell]]\nmodel = \"capsule\"\nCa = 0.1\ncenter = [0, 0, ";
   CHECK_THROWS_WITH(parse(two + "1.5]\n"), Contains("overlaps cell 2") && Contains("further apart"));
   // closer than the minimum clearance without overlapping: the capsules' tips are 2 x 1.19904 apart
   CHECK_THROWS_WITH(parse(two + "2.41]\n"), Contains("comes closer than 0.02 R") && Contains("to cell 2"));
@@ -143,11 +154,14 @@ TEST_CASE("Scene: cells crossing a wall and overlapping cells are refused with t
 }
 
 TEST_CASE("Scene: resolution and box checks", "[scene]") {
-  CHECK_THROWS_WITH(parse("[numerics]\np = 4\n[[cell]]\nmodel = \"rbc\"\nCa = 0.1\n"), Contains("RBC shapes need p >= 6"));
+  CHECK_THROWS_WITH(parse("[numerics]\np = 4\n[[cell]]\nmodel = \"rbc\"\nCa = 0.1\n"),
+                    Contains("RBC shapes need p >= 6"));
   CHECK_THROWS_WITH(parse("[numerics]\np = 48\nupsample = 3\n" + capsule), Contains("exceeds 128"));
-  CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\nbox = [1.5, 20]\n" + capsule), Contains("does not fit in the periodic box"));
+  CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\nbox = [1.5, 20]\n" + capsule),
+                    Contains("does not fit in the periodic box"));
   CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\n" + capsule), Contains("needs its box"));
-  CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\nbox = [18, 36]\n" + capsule), Contains("between two walls only"));
+  CHECK_THROWS_WITH(parse("[domain]\nlateral = \"periodic\"\nbox = [18, 36]\n" + capsule),
+                    Contains("between two walls only"));
   const std::string pbox = "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [18, 36]\n";
   CHECK_NOTHROW(parse(pbox + "[[cell]]\nmodel = \"rigid\"\n"));  // the periodic double layer
   CHECK_NOTHROW(parse(pbox + capsule + "viscosity_ratio = 5.0\n"));
@@ -165,16 +179,21 @@ TEST_CASE("Scene: resolution and box checks", "[scene]") {
   // wall_order), the fast kernel, a box that keeps the cells' images apart
   CHECK(parse(pbox + capsule).numerics.wall_smooth == "spectral");  // auto: the box 18 x 36
   CHECK(parse(pbox + "[numerics]\nwall_smooth = \"table\"\n" + capsule).numerics.wall_smooth == "table");
-  CHECK(parse("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [9, 16]\n" + capsule).numerics.wall_smooth ==
-        "table");  // auto: a box below 12 R
+  CHECK(parse("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [9, 16]\n" + capsule)
+            .numerics.wall_smooth == "table");  // auto: a box below 12 R
   CHECK(parse(two + capsule).numerics.wall_smooth == "table");
   CHECK(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule).numerics.wall_smooth == "spectral");
-  CHECK_THAT(scene::describe(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule)), Contains("Ewald-type split"));
-  CHECK_THROWS_WITH(parse(two + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule), Contains("periodic box between two walls"));
+  CHECK_THAT(scene::describe(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule)),
+             Contains("Ewald-type split"));
+  CHECK_THROWS_WITH(parse(two + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule),
+                    Contains("periodic box between two walls"));
   CHECK_NOTHROW(parse(pbox + "[numerics]\np = 8\nwall_order = 6\nwall_smooth = \"spectral\"\n" + capsule));
-  CHECK_THROWS_WITH(parse(pbox + "[numerics]\nkernel = \"exact\"\nwall_smooth = \"spectral\"\n" + capsule), Contains("fast kernel"));
+  CHECK_THROWS_WITH(parse(pbox + "[numerics]\nkernel = \"exact\"\nwall_smooth = \"spectral\"\n" + capsule),
+                    Contains("fast kernel"));
   CHECK_THROWS_WITH(parse("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [7, 36]\n[numerics]\n"
-                          "wall_smooth = \"spectral\"\n" + capsule), Contains("shorter side exceeds 7.2 R"));
+                          "wall_smooth = \"spectral\"\n" +
+                          capsule),
+                    Contains("shorter side exceeds 7.2 R"));
   CHECK_THROWS_WITH(parse(pbox + "[numerics]\nwall_smooth = \"fft\"\n" + capsule), Contains("spectral"));
 }
 
@@ -219,20 +238,22 @@ t_end = 0.2
   CHECK_THROWS_WITH(parse(u + "[[cell]]\nmodel = \"capsule\"\n"), Contains("shear_modulus"));
   CHECK_THROWS_WITH(parse(capsule + "shear_modulus = 5.0\n"), Contains("set [units] system = \"physical\""));
   CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4.0\n" + capsule), Contains("viscosity"));
-  CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4.0\nviscosity = 1.0\n" + capsule), Contains("shear rate in 1/s"));
+  CHECK_THROWS_WITH(parse("[units]\nsystem = \"physical\"\nradius = 4.0\nviscosity = 1.0\n" + capsule),
+                    Contains("shear rate in 1/s"));
 }
 
 TEST_CASE("Scene: random placement at a 2D area fraction, reproducible by its seed", "[scene]") {
   const std::string tpl = "[domain]\nwalls = \"two\"\ngap = 3.0\n[[cell]]\nmodel = \"capsule\"\nCa = 0.1\n";
   auto placed = [&](int seed, double phi) {
-    return parse(tpl + "[placement]\ncount = 5\nseed = " + std::to_string(seed) + "\narea_fraction = " + std::to_string(phi) + "\n");
+    return parse(tpl + "[placement]\ncount = 5\nseed = " + std::to_string(seed) +
+                 "\narea_fraction = " + std::to_string(phi) + "\n");
   };
   const scene::Scene a = placed(3, 0.15), b = placed(3, 0.15), c = placed(4, 0.15);
   REQUIRE(a.cells.size() == 5);
   double ymax = 0;
   for (std::size_t i = 0; i < 5; ++i) {
     CHECK(a.cells[i].center == b.cells[i].center);  // same seed, same cells
-    CHECK(a.cells[i].center.x() == 0.0);              // on the mid-plane
+    CHECK(a.cells[i].center.x() == 0.0);            // on the mid-plane
     ymax = std::max({ymax, std::abs(a.cells[i].center.y()), std::abs(a.cells[i].center.z())});
     for (std::size_t j = 0; j < i; ++j) CHECK((a.cells[i].center - a.cells[j].center).norm() > 2.0);
   }
@@ -283,5 +304,6 @@ TEST_CASE("Scene: Skalak membranes with C > 10 default to upsample 3, and upsamp
   CHECK(s.numerics.upsample == 2);
   CHECK_THAT(scene::describe(s), Contains("note: upsample = 2 with a Skalak membrane of C > 10: its loads alias"));
   CHECK_THAT(scene::describe(parse("[numerics]\np = 8\n" + skalak + "C = 200.0\n")), !Contains("note:"));
-  CHECK_THROWS_WITH(parse("[numerics]\np = 48\n" + skalak + "C = 200.0\n"), Contains("needs upsample 3, and p x 3 exceeds 128"));
+  CHECK_THROWS_WITH(parse("[numerics]\np = 48\n" + skalak + "C = 200.0\n"),
+                    Contains("needs upsample 3, and p x 3 exceeds 128"));
 }

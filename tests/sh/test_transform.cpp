@@ -82,7 +82,7 @@ TEST_CASE("SH transform: spectral derivatives of a band-limited field are exact"
     const ShCoeffs c = tr.analyze(tr.grid().sample(Analytic::f));
     const ShGrid& g = tr.grid();
     const std::pair<Deriv, double (*)(double, double)> cases[] = {
-        {Deriv::None, Analytic::f},        {Deriv::Theta, Analytic::ft},       {Deriv::Phi, Analytic::fp},
+        {Deriv::None, Analytic::f},         {Deriv::Theta, Analytic::ft},     {Deriv::Phi, Analytic::fp},
         {Deriv::ThetaTheta, Analytic::ftt}, {Deriv::ThetaPhi, Analytic::ftp}, {Deriv::PhiPhi, Analytic::fpp}};
     const GridDerivatives all = tr.synthesize_derivatives(c);
     const GridField* fields[] = {&all.f, &all.f_t, &all.f_p, &all.f_tt, &all.f_tp, &all.f_pp};

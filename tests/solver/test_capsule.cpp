@@ -27,8 +27,9 @@ double steady_D(std::unique_ptr<membrane::MembraneLaw> law, int p, double dt, do
   std::vector<sh::ShVector> x{x0};
   const int n = int(std::lround(T / dt));
   for (int s = 0; s < n; ++s)
-    solver::rk_step(solver::RkScheme::Heun2, [&](double, const std::vector<sh::ShVector>& y) { return model.velocity(y); },
-                    s * dt, dt, x);
+    solver::rk_step(
+        solver::RkScheme::Heun2, [&](double, const std::vector<sh::ShVector>& y) { return model.velocity(y); }, s * dt,
+        dt, x);
   sh::ShTransform tp(p);
   const surface::Surface s(tp, x[0]);
   *volume_error = std::abs(s.volume() / (4 * std::numbers::pi / 3) - 1);
@@ -46,10 +47,12 @@ TEST_CASE("Capsule in shear: neo-Hookean and Skalak at small Ca within 3% of Bar
     double dt, T;   // T: several membrane relaxation times (steady to 1e-4 in D)
   };
   const std::vector<Case> cases = {
-      {"neo-Hookean", 0.02, [](double Gs) { return std::make_unique<membrane::NeoHookeanLaw>(Gs); }, 25.0 / 12.0, 0.002, 0.8},
-      {"Skalak C = 1", 0.02, [](double Gs) { return std::make_unique<membrane::SkalakLaw>(Gs, 1.0); }, 25.0 / 12.0, 0.001, 0.8},
-      {"Skalak C = 10", 0.01, [](double Gs) { return std::make_unique<membrane::SkalakLaw>(Gs, 10.0); }, 1.25 * 32.0 / 21.0,
-       0.00025, 0.4}};
+      {"neo-Hookean", 0.02, [](double Gs) { return std::make_unique<membrane::NeoHookeanLaw>(Gs); }, 25.0 / 12.0, 0.002,
+       0.8},
+      {"Skalak C = 1", 0.02, [](double Gs) { return std::make_unique<membrane::SkalakLaw>(Gs, 1.0); }, 25.0 / 12.0,
+       0.001, 0.8},
+      {"Skalak C = 10", 0.01, [](double Gs) { return std::make_unique<membrane::SkalakLaw>(Gs, 10.0); },
+       1.25 * 32.0 / 21.0, 0.00025, 0.4}};
   // measured D/Ca at p = 8: 2.0860, 2.0712, 1.8928 (0.13%, 0.58%, 0.63% from the theory)
   for (const Case& c : cases) {
     double verr = 0;

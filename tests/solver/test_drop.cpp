@@ -36,11 +36,14 @@ DropResult run_drop(double Ca, double lambda, int p, double dt, double T) {
   int its = 0;
   const int n = int(std::lround(T / dt));
   for (int s = 0; s < n; ++s) {
-    solver::rk_step(solver::RkScheme::Heun2, [&](double, const std::vector<sh::ShVector>& y) {
-      auto u = model.velocity(y);
-      its = std::max(its, model.last_iterations());
-      return u;
-    }, s * dt, dt, x);
+    solver::rk_step(
+        solver::RkScheme::Heun2,
+        [&](double, const std::vector<sh::ShVector>& y) {
+          auto u = model.velocity(y);
+          its = std::max(its, model.last_iterations());
+          return u;
+        },
+        s * dt, dt, x);
   }
   sh::ShTransform tp(p);
   const surface::Surface s(tp, x[0]);
@@ -60,7 +63,7 @@ void check_taylor(double Ca, double lambda, const DropResult& r) {
 TEST_CASE("Drop in shear, lambda = 1, Ca = 0.02: Taylor's D and angle within 2%", "[solver][validation]") {
   const double Ca = 0.02, lambda = 1.0;
   const DropResult r = run_drop(Ca, lambda, 8, 0.005, 0.4);  // relaxation time 0.044
-  check_taylor(Ca, lambda, r);  // measured: D 0.0218764 vs 0.021875, angle 0.763507 vs 0.763523
+  check_taylor(Ca, lambda, r);   // measured: D 0.0218764 vs 0.021875, angle 0.763507 vs 0.763523
   CHECK(r.max_iterations == 0);  // lambda = 1: explicit, no GMRES
 }
 

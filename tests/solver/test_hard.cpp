@@ -33,7 +33,8 @@ Run run(const std::string& text, double t_end, double late = 1e300) {
     r.area_error = std::max(r.area_error, std::abs(sim.drift()[0].area_error));
     r.D_last = diagnostics::taylor_deformation(surf).D;
     r.D_max = std::max(r.D_max, r.D_last);
-    if (sim.time() >= late) r.D_min_late = std::min(r.D_min_late, r.D_last), r.D_max_late = std::max(r.D_max_late, r.D_last);
+    if (sim.time() >= late)
+      r.D_min_late = std::min(r.D_min_late, r.D_last), r.D_max_late = std::max(r.D_max_late, r.D_last);
     r.iterations_max = std::max(r.iterations_max, m.model->last_iterations());
   }
   r.t = sim.time();
@@ -42,9 +43,10 @@ Run run(const std::string& text, double t_end, double late = 1e300) {
 }  // namespace
 
 TEST_CASE("A drop with viscosity ratio 10 in shear: bounded GMRES iterations for 4 strain units", "[solver][hard]") {
-  const Run r = run("[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 10.0\n"
-                    "[numerics]\np = 8\nupsample = 2\nintegrator = \"rk4\"\ndt = 0.05\n",
-                    4.0);
+  const Run r =
+      run("[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 10.0\n"
+          "[numerics]\np = 8\nupsample = 2\nintegrator = \"rk4\"\ndt = 0.05\n",
+          4.0);
   INFO("t = " << r.t << ", volume error " << r.volume_error << ", D max " << r.D_max << ", GMRES iterations max "
               << r.iterations_max);
   CHECK(r.finite);
@@ -56,10 +58,12 @@ TEST_CASE("A drop with viscosity ratio 10 in shear: bounded GMRES iterations for
 }
 
 TEST_CASE("An RBC (reduced volume 0.64) at Ca = 0.05 for 20 strain units", "[solver][hard]") {
-  const Run r = run("[[cell]]\nmodel = \"rbc\"\nlaw = \"neo-hookean\"\nCa = 0.05\nbending = 0.0024\naxis = [0.0, 1.0, 0.0]\n"
-                    "[numerics]\np = 8\nupsample = 2\nintegrator = \"adaptive\"\ntolerance = 1e-4\ndt = 0.01\n",
-                    20.0);
-  INFO("t = " << r.t << ", volume error " << r.volume_error << ", area error " << r.area_error << ", D max " << r.D_max);
+  const Run r =
+      run("[[cell]]\nmodel = \"rbc\"\nlaw = \"neo-hookean\"\nCa = 0.05\nbending = 0.0024\naxis = [0.0, 1.0, 0.0]\n"
+          "[numerics]\np = 8\nupsample = 2\nintegrator = \"adaptive\"\ntolerance = 1e-4\ndt = 0.01\n",
+          20.0);
+  INFO("t = " << r.t << ", volume error " << r.volume_error << ", area error " << r.area_error << ", D max "
+              << r.D_max);
   CHECK(r.finite);
   CHECK(r.t > 20.0 - 1e-9);
   CHECK(r.volume_error < 1e-3);  // measured 6.8e-4
@@ -70,10 +74,12 @@ TEST_CASE("An RBC (reduced volume 0.64) at Ca = 0.05 for 20 strain units", "[sol
 TEST_CASE("An RBC (reduced volume 0.64) at Ca = 1 for 20 strain units", "[solver][hard]") {
   // strongly deformed (D ~ 0.6): Skalak C = 10 keeps the area; upsample 3 keeps the volume drift,
   // a quadrature error growing linearly in time, below 1e-3 (2.5e-3 with C = 1 at upsample 2)
-  const Run r = run("[[cell]]\nmodel = \"rbc\"\nlaw = \"skalak\"\nC = 10.0\nCa = 1.0\nbending = 0.0024\naxis = [0.0, 1.0, 0.0]\n"
-                    "[numerics]\np = 8\nupsample = 3\nintegrator = \"adaptive\"\ntolerance = 1e-5\ndt = 0.01\n",
-                    20.0);
-  INFO("t = " << r.t << ", volume error " << r.volume_error << ", area error " << r.area_error << ", D max " << r.D_max);
+  const Run r =
+      run("[[cell]]\nmodel = \"rbc\"\nlaw = \"skalak\"\nC = 10.0\nCa = 1.0\nbending = 0.0024\naxis = [0.0, 1.0, 0.0]\n"
+          "[numerics]\np = 8\nupsample = 3\nintegrator = \"adaptive\"\ntolerance = 1e-5\ndt = 0.01\n",
+          20.0);
+  INFO("t = " << r.t << ", volume error " << r.volume_error << ", area error " << r.area_error << ", D max "
+              << r.D_max);
   CHECK(r.finite);
   CHECK(r.t > 20.0 - 1e-9);
   CHECK(r.volume_error < 1e-3);  // measured 8.8e-4
@@ -93,12 +99,14 @@ TEST_CASE("A drop in shear for 10 strain units: steady, its points moving with t
   CHECK(std::abs(r.D_last / 0.0546875 - 1.0) < 0.005);
 }
 
-TEST_CASE("A drop on the mid-plane between two walls: Shapira and Haber's confinement correction", "[solver][walls][validation]") {
+TEST_CASE("A drop on the mid-plane between two walls: Shapira and Haber's confinement correction",
+          "[solver][walls][validation]") {
   // D = Ca (19 lambda + 16)/(16 lambda + 16) [1 + 5.6996 (1 + 2.5 lambda)/(1 + lambda) (a/W)^3], lambda = 1
   const double Ca = 0.05, DT = Ca * 35.0 / 32.0;
   for (double W : {4.0, 6.0}) {
-    const Run r = run("[domain]\nwalls = \"two\"\ngap = " + std::to_string(W) + "\n[[cell]]\nmodel = \"drop\"\nCa = 0.05\n"
-                      "[numerics]\np = 8\nupsample = 2\ndt = 0.01\n",
+    const Run r = run("[domain]\nwalls = \"two\"\ngap = " + std::to_string(W) +
+                          "\n[[cell]]\nmodel = \"drop\"\nCa = 0.05\n"
+                          "[numerics]\np = 8\nupsample = 2\ndt = 0.01\n",
                       1.5);  // D is steady to 3e-4 by then
     const double Dsh = DT * (1.0 + 5.6996 * 3.5 / 2.0 / (W * W * W));
     INFO("W = " << W << ": D = " << r.D_last << ", Shapira-Haber " << Dsh << ", unbounded (Taylor) " << DT);
@@ -115,11 +123,12 @@ TEST_CASE("Two capsules crossing in shear at a minimum gap below 0.05 R", "[solv
   // (0.0488 R) just after their centres pass; the near-singular quadrature carries both cells
   // through. Softer capsules flatten more and stay further apart (Ca = 0.05, 2 x 0.04 R: 0.058 R;
   // 2 x 0.03 R: 0.055 R); data/scenes/crossing.toml (Ca = 0.02) comes to 0.045 R.
-  const std::string text = "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.03\n"
-                           "center = [0.05, 0.0, -1.25]\n"
-                           "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.03\n"
-                           "center = [-0.05, 0.0, 1.25]\n"
-                           "[numerics]\np = 8\nupsample = 2\nintegrator = \"adaptive\"\ntolerance = 1e-4\ndt = 0.02\n";
+  const std::string text =
+      "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.03\n"
+      "center = [0.05, 0.0, -1.25]\n"
+      "[[cell]]\nmodel = \"capsule\"\nreduced_volume = 1.0\nlaw = \"neo-hookean\"\nCa = 0.03\n"
+      "center = [-0.05, 0.0, 1.25]\n"
+      "[numerics]\np = 8\nupsample = 2\nintegrator = \"adaptive\"\ntolerance = 1e-4\ndt = 0.02\n";
   const scene::Scene s = scene::parse_scene(text, "crossing.toml");
   scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
   solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s));
@@ -144,7 +153,8 @@ TEST_CASE("Two capsules crossing in shear at a minimum gap below 0.05 R", "[solv
     energy_max = std::max(energy_max, energy());
   }
   const Eigen::Vector3d d = centroid(1) - centroid(0);
-  const double energy_end = energy(), gap_end = surface::min_signed_distance(sim.shapes()[0], sim.shapes()[1], 2 * s.numerics.p);
+  const double energy_end = energy(),
+               gap_end = surface::min_signed_distance(sim.shapes()[0], sim.shapes()[1], 2 * s.numerics.p);
   INFO("minimum gap " << gap_min << " at t = " << t_gap_min << ", volume error " << volume_error << ", energy max "
                       << energy_max << ", at the end " << energy_end << ", dZ " << d.z() << ", dX " << d.x() << ", gap "
                       << gap_end);
@@ -153,14 +163,15 @@ TEST_CASE("Two capsules crossing in shear at a minimum gap below 0.05 R", "[solv
   CHECK(gap_min < 0.05);  // the near-contact case is reached (measured 0.0488)
   CHECK(gap_min > 0.0);   // and the surfaces never touch
   CHECK(volume_error < 1e-3);
-  CHECK(d.z() < -2.0);      // cell 2 has passed cell 1 and moves away upstream
+  CHECK(d.z() < -2.0);  // cell 2 has passed cell 1 and moves away upstream
   CHECK(gap_end > 0.5);
-  CHECK(-d.x() > 2 * 0.05);  // the crossing leaves the cells further apart across the streamlines
+  CHECK(-d.x() > 2 * 0.05);              // the crossing leaves the cells further apart across the streamlines
   CHECK(energy_max < 4.0 * energy_end);  // the compression while passing stays of the order of the steady deformation
 }
 
-TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsample 3, at 2 its aliased loads propel it",
-          "[solver][hard]") {
+TEST_CASE(
+    "A stiff Skalak red cell (C = 200) keeps its place at the default upsample 3, at 2 its aliased loads propel it",
+    "[solver][hard]") {
   // one red cell (nu = 0.64, Skalak C = 200, the paper's Ca) at the origin of unbounded shear: by
   // symmetry its centroid stays there. p = 6, ROS2 at dt = 0.01 for half a strain unit. The scene
   // resolves upsample to 3 for such a membrane; with upsample = 2 the loads alias and the cell
@@ -169,10 +180,12 @@ TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsa
   // instructions: the aliased run is unstable either way). (p = 6 is
   // too coarse for this cell even at upsample 3, where the asymmetry grows slowly: a short check of
   // the default; docs/membrane.md has the p = 8 runs.)
-  const std::string cell = "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nC = 200.0\nCa = 0.15\n"
-                           "bending = 0.0024\naxis = [1.0, 0.0, 0.0]\n";
+  const std::string cell =
+      "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nC = 200.0\nCa = 0.15\n"
+      "bending = 0.0024\naxis = [1.0, 0.0, 0.0]\n";
   auto drift = [&](const std::string& numerics, double& volume_error) {
-    const scene::Scene s = scene::parse_scene(cell + "[numerics]\np = 6\nintegrator = \"ros2\"\ndt = 0.01\n" + numerics, "stiff.toml");
+    const scene::Scene s =
+        scene::parse_scene(cell + "[numerics]\np = 6\nintegrator = \"ros2\"\ndt = 0.01\n" + numerics, "stiff.toml");
     scene::RunModel m = scene::build(s, PETSC_COMM_SELF);
     solver::Simulation sim(*m.model, m.initial, scene::simulation_options(s), m.linear.get());
     const sh::ShTransform tp(s.numerics.p);
@@ -188,8 +201,8 @@ TEST_CASE("A stiff Skalak red cell (C = 200) keeps its place at the default upsa
   } catch (const std::exception& e) {
     failed = e.what();
   }
-  INFO("centroid moved " << d3 << " R at the default upsample, " << d2 << " R at 2; volume errors " << dv3 << ", " << dv2
-                         << "; at 2: " << failed);
+  INFO("centroid moved " << d3 << " R at the default upsample, " << d2 << " R at 2; volume errors " << dv3 << ", "
+                         << dv2 << "; at 2: " << failed);
   CHECK(scene::parse_scene(cell, "stiff.toml").numerics.upsample == 3);
   CHECK(d3 < 1e-6);
   CHECK(dv3 < 1e-4);

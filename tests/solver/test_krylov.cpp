@@ -1,7 +1,7 @@
 // GmresSolver: one Mat and KSP for any number of solves, with new operators and right-hand sides;
 // right preconditioning; a preconditioned solver refuses a solve without its preconditioner.
-#include <catch2/catch.hpp>
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 
 #include "bics/solver/krylov.hpp"
 #include "bics/util/error.hpp"

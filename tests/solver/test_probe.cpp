@@ -53,7 +53,8 @@ TEST_CASE("Probes: the flow past a free rigid sphere in shear, its Laplacian and
   const sh::ShVector zero{sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
   // probes whose spheres stay 0.4 ... 3 from the sphere (two of them overlapping), and one 0.15 from
   // it (near-singular targets: their accuracy is the near-singular quadrature's)
-  const std::vector<Eigen::Vector3d> c{{1.2, 0.9, 1.5}, {0.4, -0.3, -2.2}, {2.5, 0.5, 3.0}, {2.5, 0.5, 3.3}, {0.0, 0.0, 1.55}};
+  const std::vector<Eigen::Vector3d> c{
+      {1.2, 0.9, 1.5}, {0.4, -0.3, -2.2}, {2.5, 0.5, 3.0}, {2.5, 0.5, 3.3}, {0.0, 0.0, 1.55}};
   const std::vector<double> tol{1e-10, 1e-10, 1e-10, 1e-10, 1e-6};
   const double r = 0.4;
   const auto v = solver::probe(vs, {x}, {zero}, std::vector<solver::Body>{solver::Body::rigid_particle()}, c, r);
@@ -61,8 +62,8 @@ TEST_CASE("Probes: the flow past a free rigid sphere in shear, its Laplacian and
   for (std::size_t k = 0; k < v.size(); ++k) {
     const auto& pv = v[k];
     const Eigen::Vector3d u = sphere_in_shear(pv.center, 1.0), lap = laplacian(pv.center, 1.0, 1e-3);
-    INFO("centre " << pv.center.transpose() << ": u " << pv.u.transpose() << " exact " << u.transpose()
-                   << "; lap " << pv.laplacian.transpose() << " exact " << lap.transpose());
+    INFO("centre " << pv.center.transpose() << ": u " << pv.u.transpose() << " exact " << u.transpose() << "; lap "
+                   << pv.laplacian.transpose() << " exact " << lap.transpose());
     // away from the sphere u to round-off; the reference Laplacian itself is a difference quotient,
     // good to about 2e-7 here; the Laplacian from the two means has the error of u times 8/r^2
     CHECK((pv.u - u).norm() < tol[k]);
@@ -73,7 +74,8 @@ TEST_CASE("Probes: the flow past a free rigid sphere in shear, its Laplacian and
 
 TEST_CASE("Probes: a radius that is not positive is refused", "[solver]") {
   FreeSpace fs(4);
-  CHECK_THROWS_WITH(solver::probe(fs.solver, {}, {}, {}, {Eigen::Vector3d::Zero()}, 0.0), Catch::Contains("radius must be positive"));
+  CHECK_THROWS_WITH(solver::probe(fs.solver, {}, {}, {}, {Eigen::Vector3d::Zero()}, 0.0),
+                    Catch::Contains("radius must be positive"));
 }
 
 namespace {
@@ -99,16 +101,21 @@ TEST_CASE("Cell velocities: two spheres with uniform loads, exactly, and split i
   const double a = 1.0, b = 0.7;
   const Eigen::Vector3d c1(0.0, 0.0, 0.0), c2(0.5, 1.0, 2.6), f1(0.3, -0.2, 0.5), f2(-0.1, 0.4, 0.2);
   const std::vector<sh::ShVector> x{surface::shapes::sphere(p, a, c1), surface::shapes::sphere(p, b, c2)};
-  auto uniform = [&](const Eigen::Vector3d& v) { return surface::shapes::from_function(p, [v](double, double) { return v; }); };
+  auto uniform = [&](const Eigen::Vector3d& v) {
+    return surface::shapes::from_function(p, [v](double, double) { return v; });
+  };
   const sh::ShVector zero{sh::ShCoeffs(p), sh::ShCoeffs(p), sh::ShCoeffs(p)};
   const std::vector<solver::Body> fluid{solver::Body::fluid(1.0), solver::Body::fluid(1.0)};
   auto shear = [](const Eigen::Vector3d& c) { return Eigen::Vector3d(0.0, 0.0, c[0]); };
   // the flow of sphere i (radius ri, load fi) averaged over the volume of the sphere of radius rj at cj
-  auto induced = [](const Eigen::Vector3d& ci, double ri, const Eigen::Vector3d& fi, const Eigen::Vector3d& cj, double rj) {
+  auto induced = [](const Eigen::Vector3d& ci, double ri, const Eigen::Vector3d& fi, const Eigen::Vector3d& cj,
+                    double rj) {
     const Eigen::Vector3d F = 4.0 * std::numbers::pi * ri * ri * fi, r = cj - ci;
-    return Eigen::Vector3d((stokeslet(r) + (ri * ri / 6.0 + rj * rj / 10.0) * stokeslet_laplacian(r)) * F / (8.0 * std::numbers::pi));
+    return Eigen::Vector3d((stokeslet(r) + (ri * ri / 6.0 + rj * rj / 10.0) * stokeslet_laplacian(r)) * F /
+                           (8.0 * std::numbers::pi));
   };
-  auto velocities = [&](const std::vector<sh::ShVector>& f, const std::vector<solver::Body>& bodies, const std::vector<sh::ShVector>& xs) {
+  auto velocities = [&](const std::vector<sh::ShVector>& f, const std::vector<solver::Body>& bodies,
+                        const std::vector<sh::ShVector>& xs) {
     std::vector<Eigen::Vector3d> v;
     for (const auto& m : solver::cell_velocities(vs, xs, f, bodies)) v.push_back(m.velocity);
     return v;
@@ -123,8 +130,8 @@ TEST_CASE("Cell velocities: two spheres with uniform loads, exactly, and split i
   REQUIRE(v_all.size() == 2);
   const Eigen::Vector3d e1 = shear(c1) + 2.0 * a / 3.0 * f1 + induced(c2, b, f2, c1, a);
   const Eigen::Vector3d e2 = shear(c2) + 2.0 * b / 3.0 * f2 + induced(c1, a, f1, c2, b);
-  INFO("sphere 1 " << v_all[0].transpose() << " exact " << e1.transpose() << "; sphere 2 " << v_all[1].transpose() << " exact "
-                   << e2.transpose());
+  INFO("sphere 1 " << v_all[0].transpose() << " exact " << e1.transpose() << "; sphere 2 " << v_all[1].transpose()
+                   << " exact " << e2.transpose());
   CHECK((v_all[0] - e1).norm() < 1e-8);
   CHECK((v_all[1] - e2).norm() < 1e-8);
   // each part on its own: the unloaded spheres follow the shear and the other's flow

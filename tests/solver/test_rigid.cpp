@@ -20,7 +20,8 @@ struct RigidMotion {
 };
 
 // Solve for one rigid body and read its motion off the returned surface velocities.
-RigidMotion solve_rigid(const sh::ShVector& x, int p, const solver::Body& body, double shear, int* iterations = nullptr) {
+RigidMotion solve_rigid(const sh::ShVector& x, int p, const solver::Body& body, double shear,
+                        int* iterations = nullptr) {
   kernels::FreeSpaceKernel kernel;
   solver::Discretization d;
   d.p = p;
@@ -81,7 +82,8 @@ TEST_CASE("Rigid prolate spheroid in shear: Jeffery's rotation rates, GMRES boun
   for (int p : {8, 12, 16}) {
     int it = 0;
     // axis along the flow (z): Omega_y = -1/(r^2 + 1)
-    const RigidMotion along = solve_rigid(shapes::ellipsoid(p, 1.0, 1.0, r), p, solver::Body::rigid_particle(), 1.0, &it);
+    const RigidMotion along =
+        solve_rigid(shapes::ellipsoid(p, 1.0, 1.0, r), p, solver::Body::rigid_particle(), 1.0, &it);
     its.push_back(it);
     // axis along the gradient (x): Omega_y = -r^2/(r^2 + 1)
     const RigidMotion across = solve_rigid(shapes::ellipsoid(p, r, 1.0, 1.0), p, solver::Body::rigid_particle(), 1.0);
@@ -98,7 +100,8 @@ TEST_CASE("Rigid prolate spheroid in shear: Jeffery's rotation rates, GMRES boun
   std::vector<int> its_rbc;
   for (int p : {8, 12, 16}) {
     int it = 0;
-    solve_rigid(shapes::smoothly_deformed(shapes::rbc_reference(p, 0.64), 0.1), p, solver::Body::rigid_particle(), 1.0, &it);
+    solve_rigid(shapes::smoothly_deformed(shapes::rbc_reference(p, 0.64), 0.1), p, solver::Body::rigid_particle(), 1.0,
+                &it);
     its_rbc.push_back(it);
   }
   INFO("rigid deformed RBC: iterations " << its_rbc[0] << ", " << its_rbc[1] << ", " << its_rbc[2]);

@@ -24,8 +24,10 @@ struct Stiff {
     return d;
   }
   Stiff(int p, std::vector<solver::CellSpec> cells, sh::ShVector start)
-      : vs(kernel, {1.0}, disc(p), PETSC_COMM_SELF), lin(kernel, {0.0}, disc(p), PETSC_COMM_SELF),
-        model(vs, std::move(cells)), x0(std::move(start)) {}
+      : vs(kernel, {1.0}, disc(p), PETSC_COMM_SELF),
+        lin(kernel, {0.0}, disc(p), PETSC_COMM_SELF),
+        model(vs, std::move(cells)),
+        x0(std::move(start)) {}
   // the shape after steps of dt up to T; the GMRES iterations of the semi-implicit steps
   sh::ShVector run(solver::SimulationOptions o, double T, int* iterations = nullptr) {
     solver::Simulation sim(model, {x0}, o, &lin);
@@ -64,7 +66,8 @@ double distance(const sh::ShVector& a, const sh::ShVector& b) {
 }
 }  // namespace
 
-TEST_CASE("Semi-implicit steps ten times beyond the explicit bending limit stay stable and accurate", "[solver][hard]") {
+TEST_CASE("Semi-implicit steps ten times beyond the explicit bending limit stay stable and accurate",
+          "[solver][hard]") {
   Bending b;
   using St = solver::SimulationOptions::Stepper;
   // explicit Heun: stable at dt = 5e-4, unstable at 1e-3 (measured), so the limit lies below 1e-3
@@ -117,8 +120,10 @@ TEST_CASE("The per-cell preconditioner cuts the semi-implicit GMRES iterations o
   o.semi.precondition_every = 20;
   const sh::ShVector b = r.run(o, 0.04, &preconditioned);
   const double d = distance(a, b);
-  INFO("GMRES iterations over 4 steps: " << plain << " without, " << preconditioned << " with the preconditioner; "
-                                            "shapes differ by " << d);
+  INFO("GMRES iterations over 4 steps: " << plain << " without, " << preconditioned
+                                         << " with the preconditioner; "
+                                            "shapes differ by "
+                                         << d);
   CHECK(preconditioned * 4 <= plain);
   CHECK(d < 1e-6);  // both solved to the GMRES tolerance 1e-8 of steps of size 1e-2
 }

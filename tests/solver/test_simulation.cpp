@@ -110,13 +110,15 @@ TEST_CASE("Simulation: a filter acts on every step, and the adaptive stepper agr
   adapt.dt = 0.001;
   adapt.adaptive.rtol = 1e-6;
   adapt.adaptive.atol = 1e-8;
-  solver::Simulation a(setup.model, {surface::shapes::sphere(p)}, fixed), b(setup.model, {surface::shapes::sphere(p)}, adapt);
+  solver::Simulation a(setup.model, {surface::shapes::sphere(p)}, fixed),
+      b(setup.model, {surface::shapes::sphere(p)}, adapt);
   while (a.time() < 0.1 - 1e-12) a.step();
   while (b.time() < 0.1 - 1e-12) b.step(0.1);
   sh::ShTransform tp(p);
   const double Da = diagnostics::taylor_deformation(surface::Surface(tp, a.shapes()[0])).D;
   const double Db = diagnostics::taylor_deformation(surface::Surface(tp, b.shapes()[0])).D;
-  INFO("D fixed " << Da << " at t = " << a.time() << ", adaptive " << Db << " at t = " << b.time() << " in " << b.steps() << " steps");
+  INFO("D fixed " << Da << " at t = " << a.time() << ", adaptive " << Db << " at t = " << b.time() << " in "
+                  << b.steps() << " steps");
   CHECK(b.time() == Approx(0.1).epsilon(1e-12));  // landed on the requested time
   CHECK(std::abs(Da - Db) < 1e-5);
 }

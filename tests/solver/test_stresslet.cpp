@@ -7,8 +7,8 @@
 
 #include "bics/diagnostics/shape.hpp"
 #include "bics/kernels/kernel.hpp"
-#include "bics/scene/build.hpp"
 #include "bics/quadrature/sources.hpp"
+#include "bics/scene/build.hpp"
 #include "bics/sh/transform.hpp"
 #include "bics/surface/shapes.hpp"
 
@@ -29,14 +29,16 @@ TEST_CASE("Stresslet: Batchelor's sign and normalization from the far field of t
   // far field by the smooth rule
   const quadrature::SurfaceSources src = quadrature::surface_sources(s);
   const kernels::Points q = quadrature::weighted(quadrature::to_points(f), src.w);
-  for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1, 0, 1).normalized(), Eigen::Vector3d(0.3, 0.9, -0.2).normalized()}) {
+  for (const Eigen::Vector3d& dir :
+       {Eigen::Vector3d(1, 0, 1).normalized(), Eigen::Vector3d(0.3, 0.9, -0.2).normalized()}) {
     const double r = 200.0;
     const Eigen::Vector3d x = c + r * dir;
     const Eigen::Vector3d u = kernels::stokeslet_sum(x, src.x, q) / (8.0 * std::numbers::pi);
     Eigen::Vector3d far = Eigen::Vector3d::Zero();
     const Eigen::Vector3d d = x - c;
     const double rr = d.norm();
-    for (int i = 0; i < 3; ++i) far[i] = -3.0 / (8.0 * std::numbers::pi) * d[i] * (d.transpose() * S * d)(0) / std::pow(rr, 5);
+    for (int i = 0; i < 3; ++i)
+      far[i] = -3.0 / (8.0 * std::numbers::pi) * d[i] * (d.transpose() * S * d)(0) / std::pow(rr, 5);
     INFO("u = " << u.transpose() << ", stresslet far field " << far.transpose());
     CHECK((u - far).norm() < 1e-3 * far.norm());
   }

@@ -25,7 +25,8 @@ TEST_CASE("Each domain builds its own list of interaction terms", "[terms]") {
   const kernels::BlakeKernel wall(-2.0, 1);
   const kernels::TwoWallKernel walls(3.0);  // the exact evaluator: no table to build
   using V = std::vector<std::string>;
-  CHECK(names(free, d) == V{"self, singular", "other cells, far field (free space)", "other cells, near-singular correction"});
+  CHECK(names(free, d) ==
+        V{"self, singular", "other cells, far field (free space)", "other cells, near-singular correction"});
   CHECK(grids(free, d) == grid_bit(solver::detail::kUpsampled));
   // one wall: the whole kernel for other cells, its regular remainder on the own cell
   const V one = names(wall, d);
@@ -33,9 +34,10 @@ TEST_CASE("Each domain builds its own list of interaction terms", "[terms]") {
   CHECK(one[1] == "other cells, far field (" + wall.name() + ")");
   CHECK(one[3] == "self, regular remainder");
   // two walls: the free-space far field, and the walls' images and smooth part on their own grids
-  CHECK(names(walls, d) == V{"self, singular", "other cells, far field (free space)", "other cells, near-singular correction",
-                             "walls, Blake images", "walls, smooth part"});
-  CHECK(grids(walls, d) == (grid_bit(solver::detail::kUpsampled) | grid_bit(solver::detail::kImage) | grid_bit(solver::detail::kOrderP)));
+  CHECK(names(walls, d) == V{"self, singular", "other cells, far field (free space)",
+                             "other cells, near-singular correction", "walls, Blake images", "walls, smooth part"});
+  CHECK(grids(walls, d) ==
+        (grid_bit(solver::detail::kUpsampled) | grid_bit(solver::detail::kImage) | grid_bit(solver::detail::kOrderP)));
   // without near-singular evaluation the correction is not in the list
   d.near_singular = false;
   CHECK(names(free, d) == V{"self, singular", "other cells, far field (free space)"});

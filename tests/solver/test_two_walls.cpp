@@ -44,17 +44,21 @@ TEST_CASE("A capsule between two walls started off the mid-plane migrates toward
                            "[numerics]\np = 8\nupsample = 1\ndt = 0.02\n",
                        2.0);
   REQUIRE(tr.finite);
-  const double dx = tr.x.back() - tr.x.front(), v = (tr.x.back() - tr.x[tr.x.size() / 2]) / (tr.t.back() - tr.t[tr.t.size() / 2]);
-  INFO("x from " << tr.x.front() << " to " << tr.x.back() << " in " << tr.t.back() << " strain units; lateral velocity " << v
-                 << "; volume error " << tr.volume_error);
+  const double dx = tr.x.back() - tr.x.front(),
+               v = (tr.x.back() - tr.x[tr.x.size() / 2]) / (tr.t.back() - tr.t[tr.t.size() / 2]);
+  INFO("x from " << tr.x.front() << " to " << tr.x.back() << " in " << tr.t.back() << " strain units; lateral velocity "
+                 << v << "; volume error " << tr.volume_error);
   CHECK(dx < -2e-3);  // towards x = 0
   CHECK(v < 0);
   CHECK(tr.x.back() > 0);
   CHECK(tr.volume_error < 2e-3);
 }
 
-TEST_CASE("A rigid sphere between two walls off the mid-plane does not migrate (Stokes reversibility)", "[solver][walls][slow]") {
-  const Track tr = run(walls + "[[cell]]\nmodel = \"rigid\"\ncenter = [0.2, 0.0, 0.0]\n[numerics]\np = 8\nupsample = 2\ndt = 0.25\nintegrator = \"heun\"\n",
+TEST_CASE("A rigid sphere between two walls off the mid-plane does not migrate (Stokes reversibility)",
+          "[solver][walls][slow]") {
+  const Track tr = run(walls +
+                           "[[cell]]\nmodel = \"rigid\"\ncenter = [0.2, 0.0, 0.0]\n[numerics]\np = 8\nupsample = 2\ndt "
+                           "= 0.25\nintegrator = \"heun\"\n",
                        0.5);
   REQUIRE(tr.finite);
   INFO("x from " << tr.x.front() << " to " << tr.x.back());
@@ -232,22 +236,21 @@ TEST_CASE("A periodic box between two walls: the spectral smooth part gives the 
     const char* what;
     std::string cells;
     bool deform_all;
-  } cases[] = {
-      {"capsules",
-       "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.4, 0.0, 16.7]\n"
-       "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.4, 0.5, -16.7]\n"
-       "[numerics]\np = 6\nkernel_tol = 1e-6\n",
-       true},
-      {"capsules, smooth part at order-5 targets",
-       "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.05, 0.0, -2.8]\n"
-       "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.05, 0.0, 2.8]\n"
-       "[numerics]\np = 6\nwall_order = 5\nkernel_tol = 1e-6\n",
-       true},
-      {"rigid sphere and drop",
-       "[[cell]]\nmodel = \"rigid\"\ncenter = [-0.05, 0.0, -1.4]\n"
-       "[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 5.0\ncenter = [0.05, 0.0, 1.4]\n"
-       "[numerics]\np = 4\ngmres_rtol = 1e-10\nkernel_tol = 1e-6\n",
-       false}};
+  } cases[] = {{"capsules",
+                "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.4, 0.0, 16.7]\n"
+                "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.4, 0.5, -16.7]\n"
+                "[numerics]\np = 6\nkernel_tol = 1e-6\n",
+                true},
+               {"capsules, smooth part at order-5 targets",
+                "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [-0.05, 0.0, -2.8]\n"
+                "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\ncenter = [0.05, 0.0, 2.8]\n"
+                "[numerics]\np = 6\nwall_order = 5\nkernel_tol = 1e-6\n",
+                true},
+               {"rigid sphere and drop",
+                "[[cell]]\nmodel = \"rigid\"\ncenter = [-0.05, 0.0, -1.4]\n"
+                "[[cell]]\nmodel = \"drop\"\nCa = 0.1\nviscosity_ratio = 5.0\ncenter = [0.05, 0.0, 1.4]\n"
+                "[numerics]\np = 4\ngmres_rtol = 1e-10\nkernel_tol = 1e-6\n",
+                false}};
   for (const auto& c : cases) {
     const double e = spectral_against_table(box + c.cells, c.deform_all);
     INFO(c.what << ": " << e);
@@ -266,12 +269,13 @@ TEST_CASE("A periodic box between two walls: the pair cutoff keeps the all-pairs
         "[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [30.0, 30.0]\n"
         "[[cell]]\nmodel = \"capsule\"\nCa = 0.15\nlaw = \"neo-hookean\"\n"
         "[placement]\ncount = 16\nseed = 3\n"
-        "[numerics]\np = " + std::to_string(p) + "\nkernel_tol = 1e-6\nwall_smooth = \"spectral\"\n";
+        "[numerics]\np = " +
+        std::to_string(p) + "\nkernel_tol = 1e-6\nwall_smooth = \"spectral\"\n";
     return spectral_against_table(text, true, "pair_cutoff = false\n", "");
   };
   const double e4 = change(4), e6 = change(6), e8 = change(8);
   INFO("largest velocity change by the cutoff, relative to the largest velocity, at p = 4, 6, 8: " << e4 << ", " << e6
-                                                                                                    << ", " << e8);
+                                                                                                   << ", " << e8);
   CHECK(e8 < 1e-6);
   CHECK(e6 < e4 / 5);
   CHECK(e8 < e6 / 5);

@@ -1,7 +1,7 @@
 // The velocity solver: GMRES only where a viscosity contrast asks for it, iteration counts bounded
 // in p (second-kind equation), and the same numbers on any number of ranks.
-#include <catch2/catch.hpp>
 #include <petscsys.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>
@@ -74,13 +74,15 @@ TEST_CASE("Velocities do not depend on the number of ranks", "[solver][parallel]
   kernels::FreeSpaceKernel kernel;
   // two deformed drops three radii apart along the flow
   const std::vector<sh::ShVector> x = {
-      shapes::transformed(shapes::smoothly_deformed(shapes::sphere(p), 0.05), Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.2, 0, -1.5)),
-      shapes::transformed(shapes::smoothly_deformed(shapes::sphere(p), 0.08), Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.2, 0.1, 1.5))};
+      shapes::transformed(shapes::smoothly_deformed(shapes::sphere(p), 0.05), Eigen::Matrix3d::Identity(),
+                          Eigen::Vector3d(0.2, 0, -1.5)),
+      shapes::transformed(shapes::smoothly_deformed(shapes::sphere(p), 0.08), Eigen::Matrix3d::Identity(),
+                          Eigen::Vector3d(-0.2, 0.1, 1.5))};
   const std::vector<sh::ShVector> f = {tension_load(x[0], 3.0), tension_load(x[1], 2.0)};
   using solver::Body;
-  for (const std::vector<Body>& bodies : {std::vector<Body>{Body::fluid(), Body::fluid()},
-                                          std::vector<Body>{Body::fluid(4.0), Body::fluid(0.5)},
-                                          std::vector<Body>{Body::rigid_particle(), Body::fluid(0.5)}}) {
+  for (const std::vector<Body>& bodies :
+       {std::vector<Body>{Body::fluid(), Body::fluid()}, std::vector<Body>{Body::fluid(4.0), Body::fluid(0.5)},
+        std::vector<Body>{Body::rigid_particle(), Body::fluid(0.5)}}) {
     const bool explicit_case = !bodies[0].rigid && bodies[0].lambda == 1.0 && bodies[1].lambda == 1.0;
     solver::VelocitySolver serial(kernel, {1.0}, d, PETSC_COMM_SELF);
     const std::vector<kernels::Points> ref = serial.solve(x, f, bodies);
@@ -89,8 +91,10 @@ TEST_CASE("Velocities do not depend on the number of ranks", "[solver][parallel]
       const double err = (u[k] - ref[mine[k]]).cwiseAbs().maxCoeff();
       INFO("body 0 " << (bodies[0].rigid ? "rigid" : "fluid") << ", lambda = (" << bodies[0].lambda << ", "
                      << bodies[1].lambda << "), cell " << mine[k] << ", rank " << rank << ": " << err);
-      if (explicit_case) CHECK(err == 0.0);
-      else CHECK(err < 1e-9);
+      if (explicit_case)
+        CHECK(err == 0.0);
+      else
+        CHECK(err < 1e-9);
     }
   }
 }
@@ -108,7 +112,8 @@ TEST_CASE("Near-singular interactions: two spheres 0.05 apart, exact single-laye
   };
   auto stokes = [](const Eigen::Vector3d& U, const Eigen::Vector3d& r) {
     const double d = r.norm(), ur = U.dot(r);
-    return Eigen::Vector3d(0.75 * (U / d + ur * r / std::pow(d, 3)) + 0.25 * (U / std::pow(d, 3) - 3 * ur * r / std::pow(d, 5)));
+    return Eigen::Vector3d(0.75 * (U / d + ur * r / std::pow(d, 3)) +
+                           0.25 * (U / std::pow(d, 3) - 3 * ur * r / std::pow(d, 5)));
   };
   const std::vector<sh::ShVector> x = {shapes::sphere(p, 1.0, c1), shapes::sphere(p, 1.0, c2)};
   const std::vector<sh::ShVector> f = {uniform(U1), uniform(U2)};
@@ -133,7 +138,7 @@ TEST_CASE("Near-singular interactions: two spheres 0.05 apart, exact single-laye
     err[near] = e;
   }
   INFO("largest error on sphere 1: smooth rule " << err[0] << ", near-singular " << err[1] << " (" << near_targets
-                                                  << " near targets on both spheres)");
+                                                 << " near targets on both spheres)");
   CHECK(near_targets > 0);
   CHECK(err[1] < 1e-4);
   CHECK(err[1] < 0.05 * err[0]);
@@ -152,10 +157,10 @@ TEST_CASE("Velocities with the spectral smooth wall part do not depend on the nu
   kernels::PeriodicTwoWallKernel kernel(3.0, kernels::TwoWallTable::Options{1e-6, "", PETSC_COMM_SELF}, 18.0, 36.0);
   kernel.enable_spectral_smooth(1e-6);
   const std::vector<sh::ShVector> x = {
-      shapes::transformed(shapes::smoothly_deformed(shapes::capsule_reference(p, 0.98), 0.05), Eigen::Matrix3d::Identity(),
-                          Eigen::Vector3d(-0.3, 0, -2.8)),
-      shapes::transformed(shapes::smoothly_deformed(shapes::capsule_reference(p, 0.98), 0.08), Eigen::Matrix3d::Identity(),
-                          Eigen::Vector3d(0.3, 0.1, 2.8))};
+      shapes::transformed(shapes::smoothly_deformed(shapes::capsule_reference(p, 0.98), 0.05),
+                          Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.3, 0, -2.8)),
+      shapes::transformed(shapes::smoothly_deformed(shapes::capsule_reference(p, 0.98), 0.08),
+                          Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.3, 0.1, 2.8))};
   const std::vector<sh::ShVector> f = {tension_load(x[0], 3.0), tension_load(x[1], 2.0)};
   const std::vector<solver::Body> bodies = {solver::Body::fluid(), solver::Body::fluid()};
   solver::VelocitySolver serial(kernel, {1.0}, d, PETSC_COMM_SELF);

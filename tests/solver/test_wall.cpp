@@ -90,7 +90,8 @@ TEST_CASE("A drop with viscosity contrast next to a wall: the double layer of th
   CHECK((u3 - u1).cwiseAbs().maxCoeff() > 1e-3);  // the contrast changes the flow
 }
 
-TEST_CASE("Rigid sphere translating along the mid-plane between two walls: Faxen's drag", "[solver][walls][validation]") {
+TEST_CASE("Rigid sphere translating along the mid-plane between two walls: Faxen's drag",
+          "[solver][walls][validation]") {
   // References (docs/theory.md section 10, docs/walls.md): Faxen's series
   //   F/(6 pi mu a U) = 1/(1 - 1.004 s + 0.418 s^3 + 0.21 s^4 - 0.169 s^5), s = a/l, l = W/2,
   // and the expansion exact through s^5 from the exact kernel (kernels::midplane_drag_expansion:

@@ -37,8 +37,8 @@ TEST_CASE("Closest point on a surface: foot of the normal, poles included", "[su
     worst_dist = std::max(worst_dist, std::abs(cp.distance) - best);
   }
   CHECK(failures == 0);
-  CHECK(worst_perp < 1e-10);      // t - x* is along the normal
-  CHECK(worst_dist < 1e-12);      // and no sampled surface point is closer
+  CHECK(worst_perp < 1e-10);  // t - x* is along the normal
+  CHECK(worst_dist < 1e-12);  // and no sampled surface point is closer
 }
 
 TEST_CASE("Gap between two surfaces: exact for spheres, overlaps negative, a capsule's gap symmetric", "[surface]") {
@@ -82,7 +82,8 @@ TEST_CASE("The extreme coordinate of a surface is exact, also where no grid poin
   const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
   Eigen::Matrix3d R;
   R << c, -s, 0, s, c, 0, 0, 0, 1;
-  const sh::ShVector e = surface::shapes::transformed(surface::shapes::ellipsoid(7, 1.3, 0.9, 0.7), R, Eigen::Vector3d::Zero());
+  const sh::ShVector e =
+      surface::shapes::transformed(surface::shapes::ellipsoid(7, 1.3, 0.9, 0.7), R, Eigen::Vector3d::Zero());
   const double want = std::sqrt(1.3 * 1.3 * c * c + 0.9 * 0.9 * s * s);
   CHECK(std::abs(surface::extreme_coordinate(e, 0, 1, 7) - want) < 1e-10);
   CHECK(std::abs(surface::extreme_coordinate(e, 0, -1, 7) + want) < 1e-10);

@@ -44,8 +44,8 @@ TEST_CASE("Ellipsoid (1, 0.8, 0.6): area and volume converge spectrally to the e
       eA.push_back(std::abs(s.area() - A) / A);
       eV.push_back(std::abs(s.volume() - V) / V);
     }
-    INFO((radial ? "radial" : "parametric") << ": area error " << eA.front() << " -> " << eA.back()
-                                            << ", volume error " << eV.front() << " -> " << eV.back());
+    INFO((radial ? "radial" : "parametric") << ": area error " << eA.front() << " -> " << eA.back() << ", volume error "
+                                            << eV.front() << " -> " << eV.back());
     // p = 24: the required bound for the standard (parametric) ellipsoid; the radial one also
     // carries the representation error of a non-band-limited map (measured 2.9e-11)
     CHECK(eA.back() < (radial ? 1e-10 : 1e-11));

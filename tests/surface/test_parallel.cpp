@@ -1,6 +1,6 @@
 // Parallel path: cells owned by ranks give the same geometry bit for bit on every rank.
-#include <catch2/catch.hpp>
 #include <petscsys.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>

@@ -14,7 +14,8 @@ struct RelaxationFit {
   double limit = 0.0, amplitude = 0.0, tau = 0.0, rms = 0.0;
   bool resolved = false;
 };
-RelaxationFit fit_relaxation(const std::vector<double>& t, const std::vector<double>& y, double tau_min, double tau_max);
+RelaxationFit fit_relaxation(const std::vector<double>& t, const std::vector<double>& y, double tau_min,
+                             double tau_max);
 
 /// An estimate of the limit at the time it was made: fitted once the fits are resolved, valid once
 /// it also has its error bar.

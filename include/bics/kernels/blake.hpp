@@ -20,7 +20,8 @@ Eigen::Matrix3d blake_tensor(const Eigen::Vector3d& x, const Eigen::Vector3d& y,
 
 /// Pressure vector P_j of the one-wall flow at x due to a force at y: p = P.F/(8 pi mu).
 ///   P_j = 2 r_j/r^3 - 2 R_j/R^3 - 4 h M_jk d/dR_k (R_3/R^3)  (local axes as above)
-Eigen::Vector3d blake_pressure(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side, bool regular);
+Eigen::Vector3d blake_pressure(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double wall_x, int side,
+                               bool regular);
 
 /// Stress tensor of the one-wall Green's function, T[i](j, k) = T_ijk(y, x): the stress sigma_jk at y
 /// (times 8 pi) of the flow due to a unit force e_i at x, -delta_jk P_i + dG_ji/dy_k + dG_ki/dy_j.

@@ -17,10 +17,10 @@
 //    tabulated instead, and beyond |rho| = rho_far the Hele-Shaw dipole alone (exact up to
 //    exp(-pi rho/W)). Tables are built once per gap and tolerance
 //    (in parallel over MPI ranks) and may be cached in an HDF5 file.
+#include <mpi.h>
 #include <cmath>
 #include <complex>
 #include <memory>
-#include <mpi.h>
 #include <string>
 #include <vector>
 
@@ -49,8 +49,8 @@ class TwoWallExact {
 class TwoWallTable {
  public:
   struct Options {
-    double tol = 1e-6;          // requested accuracy of G relative to |G|
-    std::string cache;          // HDF5 file to read the table from or write it to ("" = none)
+    double tol = 1e-6;  // requested accuracy of G relative to |G|
+    std::string cache;  // HDF5 file to read the table from or write it to ("" = none)
     MPI_Comm comm = MPI_COMM_SELF;
   };
   TwoWallTable(double gap, const Options& opt);
@@ -97,9 +97,9 @@ class TwoWallTable {
   void far_stencils();
   double rho_sten4_ = 0.0, rho_sten6_ = 0.0;
   int nr_near_ = 0, r0_far_ = 0;  // rho nodes [0, nr_near_) of the near part, [r0_far_, nr_) of the far part
-  double rho_mid_ = 0.0;      // near part (remainder R) below, far part (G - Hele-Shaw) above
-  std::vector<double> data_;  // R at [is][it][ir][7]
-  std::vector<double> far_;   // G - Hele-Shaw at the same nodes (rho >= rho_mid - stencil)
+  double rho_mid_ = 0.0;          // near part (remainder R) below, far part (G - Hele-Shaw) above
+  std::vector<double> data_;      // R at [is][it][ir][7]
+  std::vector<double> far_;       // G - Hele-Shaw at the same nodes (rho >= rho_mid - stencil)
   double build_seconds_ = 0.0;
   bool from_cache_ = false;
 };

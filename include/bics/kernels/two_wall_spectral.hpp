@@ -93,7 +93,9 @@ class TwoWallSpectralSum {
   /// u_i += the field at the targets x
   void interpolate(const Field& f, const Points& x, Points& u) const;
   /// u_i += sum_j H(x_i, y_j) q_j over all targets and sources (periodic: any images of them)
-  void add_periodic(const Points& x, const Points& y, const Points& q, Points& u) const { interpolate(spread(y, q), x, u); }
+  void add_periodic(const Points& x, const Points& y, const Points& q, Points& u) const {
+    interpolate(spread(y, q), x, u);
+  }
   /// u_i -= sum_j D^F(x_i - y_j) q_j, the sources y at their images nearest the targets
   void subtract_near(const Points& x, const Points& y, const Points& q, Points& u) const;
   int nodes() const { return nx_; }

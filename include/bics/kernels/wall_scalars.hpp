@@ -13,7 +13,7 @@ namespace bics::kernels {
 
 struct WallScalars {
   std::array<double, 5> g{}, g_rho{}, g_x{};  // values, d/d|rho|, d/dx_target
-  std::array<double, 2> p{};                   // pressure scalars
+  std::array<double, 2> p{};                  // pressure scalars
   WallScalars& operator+=(const WallScalars& o);
   WallScalars& operator-=(const WallScalars& o);
 };

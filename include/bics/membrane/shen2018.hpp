@@ -16,9 +16,9 @@
 namespace bics::membrane {
 
 struct Shen2018Membrane {
-  double kappa_s = 1.0;                 // the paper's shear modulus
+  double kappa_s = 1.0;  // the paper's shear modulus
   double kappa_alpha_over_kappa_s = 200.0;
-  double kappa = 0.0;                   // bending rigidity; 0: no bending term
+  double kappa = 0.0;  // bending rigidity; 0: no bending term
 };
 
 struct SkalakModuli {

@@ -4,43 +4,44 @@
 // saying how to fix it (docs/user-guide.md lists every key).
 #include <Eigen/Core>
 
-#include "bics/sh/coeffs.hpp"
 #include <string>
 #include <vector>
+#include "bics/sh/coeffs.hpp"
 
 namespace bics::scene {
 
 struct CellConfig {
-  std::string model;             // "capsule", "rbc", "drop", "rigid"
-  double reduced_volume = 0;     // capsule: 0.98, rbc: 0.64; drop/rigid: 1 (sphere) unless set
-  std::string law;               // capsule/rbc: "skalak" (default) or "neo-hookean"
-  double Ca = 0;                 // capsule/rbc: mu gamma_dot R/G_s; drop: mu gamma_dot R/sigma
-  double C = 0;                  // Skalak area-dilation ratio K_alpha/G_s
-  bool from_paper = false;       // Ca and C were given as the paper's (Ca_shen2018, kappa_alpha/kappa_s)
+  std::string model;          // "capsule", "rbc", "drop", "rigid"
+  double reduced_volume = 0;  // capsule: 0.98, rbc: 0.64; drop/rigid: 1 (sphere) unless set
+  std::string law;            // capsule/rbc: "skalak" (default) or "neo-hookean"
+  double Ca = 0;              // capsule/rbc: mu gamma_dot R/G_s; drop: mu gamma_dot R/sigma
+  double C = 0;               // Skalak area-dilation ratio K_alpha/G_s
+  bool from_paper = false;    // Ca and C were given as the paper's (Ca_shen2018, kappa_alpha/kappa_s)
   double Ca_shen2018 = 0, kappa_ratio = 0;
-  double bending = 0;            // reduced bending modulus kappa_b/(G_s R^2); 0: no bending term
+  double bending = 0;  // reduced bending modulus kappa_b/(G_s R^2); 0: no bending term
   double spontaneous_curvature = 0;
   double viscosity_ratio = 1.0;  // mu_in/mu (not for rigid)
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // direction of the reference shape's symmetry axis
-  int line = 0;                  // line of its [[cell]] header in the scene file
+  int line = 0;                                     // line of its [[cell]] header in the scene file
 };
 
 struct Numerics {
   int p = 12;
-  int upsample = 2;              // evaluation grids of order upsample * p
+  int upsample = 2;                // evaluation grids of order upsample * p
   std::string integrator = "rk4";  // "heun", "rk4", "adaptive"
   double dt = 0.005;
-  double tolerance = 1e-4;       // adaptive: rtol
+  double tolerance = 1e-4;  // adaptive: rtol
   double t_end = 1.0;
   double gmres_rtol = 1e-10;
   bool near_singular = true;
-  std::string kernel = "fast";   // two walls: "fast" (tabulated) or "exact" (quadrature, reference only)
-  double kernel_tol = 1e-6;      // two walls: accuracy of the tabulated kernel
-  std::string kernel_cache;      // two walls: HDF5 file caching the table ("" = build every run)
-  int wall_order = 12;           // two walls: order of the grid for the kernel's smooth part (default p)
-  bool pair_cutoff = true;  // spectral smooth part: pairs of cells beyond its cutoff through the field alone
-  std::string wall_smooth = "table";  // periodic box between two walls: "table" or "spectral" (Ewald-type split; resolved from "auto")
+  std::string kernel = "fast";  // two walls: "fast" (tabulated) or "exact" (quadrature, reference only)
+  double kernel_tol = 1e-6;     // two walls: accuracy of the tabulated kernel
+  std::string kernel_cache;     // two walls: HDF5 file caching the table ("" = build every run)
+  int wall_order = 12;          // two walls: order of the grid for the kernel's smooth part (default p)
+  bool pair_cutoff = true;      // spectral smooth part: pairs of cells beyond its cutoff through the field alone
+  std::string wall_smooth =
+      "table";  // periodic box between two walls: "table" or "spectral" (Ewald-type split; resolved from "auto")
   int precondition_every = 20;   // semi-implicit: steps between rebuilds of the per-cell preconditioner (0: none)
   double volume_correction = 0;  // > 0: a cell whose |dV/V0| exceeds it is shifted back to V0 along its normal
   /// "semi-implicit" or "ros2": linearly implicit steps (the linear solver, the preconditioner)
@@ -48,10 +49,10 @@ struct Numerics {
 };
 
 struct Output {
-  double every = 0.1;            // diagnostics cadence (time units)
+  double every = 0.1;  // diagnostics cadence (time units)
   double checkpoint_every = 1.0;
-  int checkpoints_kept = 2;      // the newest N checkpoints are kept (0: all of them)
-  bool surfaces = true;          // run.h5 + run.xmf
+  int checkpoints_kept = 2;  // the newest N checkpoints are kept (0: all of them)
+  bool surfaces = true;      // run.h5 + run.xmf
   double surfaces_every = 1.0;
   std::string units = "reduced";  // or "physical": diagnostics.csv and run.h5 in um, s, Pa ([units] physical)
 };
@@ -64,12 +65,12 @@ struct Units {
 struct Scene {
   std::string file;
   Units units;
-  std::string placement;         // how the cells were placed at random ("" = as given)
-  std::string walls = "none";    // "none", "one", "two"
-  double wall = 0.0;             // one wall: its position x (fluid at x > wall)
-  double gap = 0.0;              // two walls: W (walls at x = -W/2, +W/2)
+  std::string placement;       // how the cells were placed at random ("" = as given)
+  std::string walls = "none";  // "none", "one", "two"
+  double wall = 0.0;           // one wall: its position x (fluid at x > wall)
+  double gap = 0.0;            // two walls: W (walls at x = -W/2, +W/2)
   std::string lateral = "unbounded";
-  double box_y = 0, box_z = 0;   // periodic box
+  double box_y = 0, box_z = 0;  // periodic box
   double shear_rate = 1.0;
   std::vector<CellConfig> cells;
   std::vector<std::string> notes;  // advice on valid but risky settings, printed by describe()

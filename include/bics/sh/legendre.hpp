@@ -22,7 +22,7 @@ constexpr int lm_index(int p, int l, int m) { return m * (p + 1) - m * (m - 1) /
 
 /// Values (and optionally first and second theta-derivatives) of Pbar_lm(cos theta) for
 /// all 0 <= m <= l <= p, stored m-major (lm_index). Vectors are resized as needed.
-void legendre_table(int p, double theta, std::vector<double>& value,
-                    std::vector<double>* dtheta = nullptr, std::vector<double>* dtheta2 = nullptr);
+void legendre_table(int p, double theta, std::vector<double>& value, std::vector<double>* dtheta = nullptr,
+                    std::vector<double>* dtheta2 = nullptr);
 
 }  // namespace bics::sh

@@ -47,8 +47,8 @@ class LatitudeRotation {
   const ShGrid& quad_;
   int pf_, ntargets_, nhalf_;
   double theta0_;
-  Eigen::MatrixXd P_;                // (quad points) x num_lm(pf): Pbar_lm(cos theta')
-  Eigen::MatrixXcd phase_;           // (quad points) x (pf+1): e^{i m phi'}
+  Eigen::MatrixXd P_;       // (quad points) x num_lm(pf): Pbar_lm(cos theta')
+  Eigen::MatrixXcd phase_;  // (quad points) x (pf+1): e^{i m phi'}
   struct Fft;
   std::unique_ptr<Fft> fft_;
 };

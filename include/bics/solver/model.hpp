@@ -12,7 +12,7 @@ namespace bics::solver {
 
 struct CellSpec {
   std::unique_ptr<membrane::Membrane> membrane;  // null: no membrane load (clean interface, rigid body)
-  Body body;                                      // fluid (viscosity ratio) or rigid
+  Body body;                                     // fluid (viscosity ratio) or rigid
   // An interface without a reference state (a drop): only its normal velocity moves the shape,
   // so its points move with u.n n, which keeps the parametrization from being sheared by the
   // tangential (tank-treading) motion on long runs. Membranes need the full velocity.

@@ -38,6 +38,6 @@ struct CellMotion {
 
 /// The centroid and its velocity for every cell of shapes x, loads f and bodies (one rank).
 std::vector<CellMotion> cell_velocities(VelocitySolver& solver, const std::vector<sh::ShVector>& x,
-                                             const std::vector<sh::ShVector>& f, const std::vector<Body>& bodies);
+                                        const std::vector<sh::ShVector>& f, const std::vector<Body>& bodies);
 
 }  // namespace bics::solver

@@ -23,7 +23,7 @@
 namespace bics::solver {
 
 struct SemiImplicitOptions {
-  int order = 1;               // 1: linearly implicit Euler; 2: ROS2 (second order, L-stable)
+  int order = 1;  // 1: linearly implicit Euler; 2: ROS2 (second order, L-stable)
   double gmres_rtol = 1e-8;
   int max_iterations = 200;
   int precondition_every = 0;  // steps between rebuilds of the per-cell preconditioner; 0: none
@@ -47,11 +47,11 @@ class SemiImplicit {
   VelocitySolver& linear_;
   SemiImplicitOptions o_;
   kernels::FreeSpaceKernel free_space_;
-  std::unique_ptr<VelocitySolver> self_;  // single-cell solver for the preconditioner's blocks
+  std::unique_ptr<VelocitySolver> self_;        // single-cell solver for the preconditioner's blocks
   std::vector<Eigen::MatrixXd> single_layers_;  // per cell: its own single layer, load -> velocity coefficients
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> blocks_;
   std::unique_ptr<GmresSolver> gmres_;  // made on the first step, kept for the run
-  int since_build_ = 0;  // steps since the single-layer matrices were built
+  int since_build_ = 0;                 // steps since the single-layer matrices were built
   int iterations_ = 0;
 };
 

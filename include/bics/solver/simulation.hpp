@@ -16,13 +16,13 @@ namespace bics::solver {
 
 struct SimulationOptions {
   enum class Stepper { Heun2, Classic4, Adaptive23, SemiImplicit } stepper = Stepper::Classic4;
-  double dt = 1e-3;                     // fixed step, or the first step of the adaptive scheme
-  AdaptiveOptions adaptive;             // used by Adaptive23
-  SemiImplicitOptions semi;             // used by SemiImplicit
-  double volume_correction_above = 0;   // > 0: correct a cell whose |dV/V0| exceeds this
+  double dt = 1e-3;                        // fixed step, or the first step of the adaptive scheme
+  AdaptiveOptions adaptive;                // used by Adaptive23
+  SemiImplicitOptions semi;                // used by SemiImplicit
+  double volume_correction_above = 0;      // > 0: correct a cell whose |dV/V0| exceeds this
   std::function<double(int, int)> filter;  // optional filter sigma(l, p) applied after every step
-  double volume_error_limit = 0.05;     // |dV/V0| beyond this stops the run as unstable
-  int first_cell = 0;                   // global index of this rank's first cell (messages count cells from 1)
+  double volume_error_limit = 0.05;        // |dV/V0| beyond this stops the run as unstable
+  int first_cell = 0;                      // global index of this rank's first cell (messages count cells from 1)
 };
 
 /// Conservation record of one cell after a step.
@@ -52,7 +52,8 @@ class Simulation {
   const SemiImplicit* semi_implicit() const { return semi_.get(); }
   /// Continues a run from a checkpoint: state, time, step count, next dt and the initial volumes and
   /// areas the drift is measured against.
-  void restore(double t, int steps, double dt, std::vector<sh::ShVector> x, std::vector<double> V0, std::vector<double> A0);
+  void restore(double t, int steps, double dt, std::vector<sh::ShVector> x, std::vector<double> V0,
+               std::vector<double> A0);
   /// One line per event (volume corrections), for the run log.
   const std::vector<std::string>& log() const { return log_; }
 

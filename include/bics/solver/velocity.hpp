@@ -28,10 +28,10 @@
 #include <vector>
 
 #include "bics/kernels/kernel.hpp"
-#include "bics/solver/krylov.hpp"
 #include "bics/quadrature/near.hpp"
 #include "bics/quadrature/singular.hpp"
 #include "bics/quadrature/sources.hpp"
+#include "bics/solver/krylov.hpp"
 
 namespace bics::solver {
 
@@ -54,19 +54,22 @@ struct Body {
   double lambda = 1.0;  // viscosity ratio (fluid bodies)
   bool rigid = false;   // rigid particle: no membrane load, moves rigidly
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();  // prescribed (rigid)
-  static Body fluid(double lambda = 1.0) { return Body{lambda, false, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}; }
-  static Body rigid_particle(const Eigen::Vector3d& F = Eigen::Vector3d::Zero(), const Eigen::Vector3d& L = Eigen::Vector3d::Zero()) {
+  static Body fluid(double lambda = 1.0) {
+    return Body{lambda, false, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  }
+  static Body rigid_particle(const Eigen::Vector3d& F = Eigen::Vector3d::Zero(),
+                             const Eigen::Vector3d& L = Eigen::Vector3d::Zero()) {
     return Body{1.0, true, F, L};
   }
 };
 
 struct Discretization {
-  int p = 12;            // order of the cell surfaces and densities
-  int q_smooth = 24;     // order of the upsampled grid for the far field (other cells, regular parts)
-  int q_singular = 24;   // order of the rotated grid of the singular quadrature
-  int q_near = 0;        // order of the near-field grid (0: 4p); see quadrature/near.hpp
-  int q_wall = 0;        // order of the grid for the smooth part of a wall kernel, sources and
-                         // targets (0: p); docs/walls.md "The smooth part on a coarser grid"
+  int p = 12;                 // order of the cell surfaces and densities
+  int q_smooth = 24;          // order of the upsampled grid for the far field (other cells, regular parts)
+  int q_singular = 24;        // order of the rotated grid of the singular quadrature
+  int q_near = 0;             // order of the near-field grid (0: 4p); see quadrature/near.hpp
+  int q_wall = 0;             // order of the grid for the smooth part of a wall kernel, sources and
+                              // targets (0: p); docs/walls.md "The smooth part on a coarser grid"
   bool near_singular = true;  // interpolate along the normal for targets close to another body
   bool pair_cutoff = true;    // with a spectral smooth wall part: the single layer of cells further
                               // apart than its cutoff through the field alone (docs/walls.md)
@@ -119,7 +122,7 @@ class VelocitySolver {
   sh::ShTransform tp_, tq_, tnear_, tw_;  // tw_: the smooth wall part's grid (order q_wall)
   quadrature::SingularQuadrature singular_;
   std::vector<std::unique_ptr<detail::Term>> terms_;  // the domain's interaction terms (solver/terms.hpp)
-  unsigned grids_ = 0;                               // the source grids the terms need (bits of detail::Grid)
+  unsigned grids_ = 0;                                // the source grids the terms need (bits of detail::Grid)
   int iterations_ = 0, near_targets_ = 0;
   std::unique_ptr<GmresSolver> gmres_;  // made on the first solve that needs it
 };

@@ -7,9 +7,9 @@
 namespace bics::surface {
 
 struct ClosestPoint {
-  double theta, phi;      // parameters of the closest point
-  Eigen::Vector3d x, n;   // the point and the unit outward normal there
-  double distance;        // signed: > 0 outside (along n), < 0 inside
+  double theta, phi;     // parameters of the closest point
+  Eigen::Vector3d x, n;  // the point and the unit outward normal there
+  double distance;       // signed: > 0 outside (along n), < 0 inside
   bool converged;
 };
 

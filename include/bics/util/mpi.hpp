@@ -13,6 +13,8 @@ inline std::vector<double> allgather(const std::vector<double>& v, MPI_Comm comm
 }
 /// The same for ints (ids, counts).
 std::vector<int> allgather(const int* data, int n, MPI_Comm comm);
-inline std::vector<int> allgather(const std::vector<int>& v, MPI_Comm comm) { return allgather(v.data(), int(v.size()), comm); }
+inline std::vector<int> allgather(const std::vector<int>& v, MPI_Comm comm) {
+  return allgather(v.data(), int(v.size()), comm);
+}
 
 }  // namespace bics::mpi
