@@ -192,16 +192,10 @@ BICS_PAIR_KERNEL void add_two_wall_far(const double x[3], const double* const y[
   static const LaneTable table;
   const double x3 = xi * xi * xi, x5 = x3 * xi * xi;
   const double scale[kLanes] = {xi, x3, x5, x3, x5, 0.0, 0.0, 0.0};
-  const double* const y0s = y[0];
-  const double* const y1s = y[1];
-  const double* const y2s = y[2];
-  const double* const q0s = q[0];
-  const double* const q1s = q[1];
-  const double* const q2s = q[2];
   double u0 = 0.0, u1 = 0.0, u2 = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
-    const double y0 = y0s[j], q0 = q0s[j], q1 = q1s[j], q2 = q2s[j];
-    const double r1 = x[1] - y1s[j], r2 = x[2] - y2s[j], r0 = x[0] - y0, rho2 = r1 * r1 + r2 * r2;
+    const double y0 = y[0][j], q0 = q[0][j], q1 = q[1][j], q2 = q[2][j];
+    const double r1 = x[1] - y[1][j], r2 = x[2] - y[2][j], r0 = x[0] - y0, rho2 = r1 * r1 + r2 * r2;
     double c[5];
     // the screened Stokeslet: (psi - c1chi) q - c2chi (r.q) r
     lane_radial<2>(table, std::sqrt(r0 * r0 + rho2), xi, scale, c);

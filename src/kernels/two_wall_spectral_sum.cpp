@@ -200,7 +200,7 @@ TwoWallSpectralSum::Field TwoWallSpectralSum::spread(const Points& y, const Poin
       }
     } else {
       // in the mode's frame (n, k along the wavevector, t across it): the moments' components,
-      // then U_a = sum_b T_ab F_b in real arithmetic (a loop the compiler vectorizes)
+      // then U_a = sum_b T_ab F_b in real arithmetic
       const double k = std::hypot(h.ky, h.kz), cy = h.ky / k, cz = h.kz / k;
       const TwoWallSpectral::Mode* T = table_.data() + std::size_t(h.m) * n2;
       for (int b = 0; b < nx_; ++b) {

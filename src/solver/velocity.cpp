@@ -74,7 +74,8 @@ VelocitySolver::VelocitySolver(const kernels::Kernel& kernel, ShearFlow flow, Di
       tw_(d.q_wall > 0 ? d.q_wall : d.p),
       singular_(d.p, d.q_singular),
       terms_(detail::make_terms(kernel, d)),
-      grids_(detail::grids_needed(terms_)) {
+      grids_(detail::grids_needed(terms_)),
+      pair_cutoff_(d.pair_cutoff && kernel.spectral_smooth() ? kernel.spectral_smooth()->cutoff() : 0.0) {
   require(d.q_wall == 0 || (d.q_wall >= 2 && d.q_wall <= d.p),
           "velocity solver: the smooth wall part's order must lie in [2, p] (0: p)");
   require(d.q_smooth >= d.p, "velocity solver: the upsampled order must be at least p");
@@ -227,9 +228,7 @@ Density VelocitySolver::density(const Cells& cells, Layer layer, std::vector<sh:
 }
 
 std::vector<Points> VelocitySolver::layer_potential(const Cells& cells, const Density& density) const {
-  const detail::Context ctx{
-      kernel_, d_,  tp_,       tq_,
-      tnear_,  tw_, singular_, d_.pair_cutoff && kernel_.spectral_smooth() ? kernel_.spectral_smooth()->cutoff() : 0.0};
+  const detail::Context ctx{kernel_, d_, tp_, tq_, tnear_, tw_, singular_, pair_cutoff_};
   std::vector<Points> u(cells.on_p.size());
   for (const auto& t : terms_) t->prepare(ctx, cells, density);
   for (std::size_t i = 0; i < u.size(); ++i) {

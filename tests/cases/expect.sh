@@ -17,6 +17,8 @@ fail() {
 }
 [ "$got" -eq "$want" ] || fail "exit status $got, expected $want: $*"
 if [ -n "$regex" ]; then
-  printf '%s\n' "$out" | grep -Eq -- "$regex" || fail "no line matches /$regex/"
+  # a here-string, not a pipe: grep -q may exit at the first match, and with pipefail the writer's
+  # SIGPIPE would fail the check
+  grep -Eq -- "$regex" <<<"$out" || fail "no line matches /$regex/"
 fi
 echo "expect: passed (exit status $got)"

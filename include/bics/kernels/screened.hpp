@@ -25,8 +25,8 @@ ScreenedRadial hasimoto_radial(double r, double xi);
 /// Blake images (walls at x_0 = -W/2 and W/2, stokeslet_far plus blake_image_far of each wall):
 /// the sum over the near image that TwoWallSpectralSum subtracts. Sources and densities by
 /// component (y[c][j], q[c][j]); the radial coefficients from a table in lanes (five combinations
-/// in one Horner step), a quarter of the cost per pair of the same
-/// through hasimoto_radial's closed forms.
+/// in one Horner step): about 37 ns per pair, against 150 ns with the coefficients one by one
+/// (docs/performance.md).
 void add_two_wall_far(const double x[3], const double* const y[3], const double* const q[3], std::size_t n, double W,
                       double xi, double u[3]);
 

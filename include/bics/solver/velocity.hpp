@@ -123,6 +123,7 @@ class VelocitySolver {
   quadrature::SingularQuadrature singular_;
   std::vector<std::unique_ptr<detail::Term>> terms_;  // the domain's interaction terms (solver/terms.hpp)
   unsigned grids_ = 0;                                // the source grids the terms need (bits of detail::Grid)
+  double pair_cutoff_ = 0.0;  // the single layer's pair cutoff (0: none; Discretization::pair_cutoff)
   int iterations_ = 0, near_targets_ = 0;
   std::unique_ptr<GmresSolver> gmres_;  // made on the first solve that needs it
 };
