@@ -36,7 +36,7 @@ int check(const Args& args) {
   // the paths a run of it would write: its output directory (-o, or the default) and kernel cache
   if (out_dir.empty()) out_dir = "out/" + std::filesystem::path(path).stem().string();
   check_output_directory(out_dir, "-o");
-  if (!s.numerics.kernel_cache.empty() && s.walls == "two") check_cache_file(s.numerics.kernel_cache);
+  if (!s.numerics.kernel_cache.empty() && s.walls == scene::Walls::two) check_cache_file(s.numerics.kernel_cache);
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   if (rank == 0) std::printf("%sscene is valid\n", scene::describe(s).c_str());

@@ -185,18 +185,19 @@ int probe(const Args& args) {
     return 0;
   }
   // every probe sphere in the fluid: between the walls, and clear of every cell kept
-  const double Ly = s.lateral == "periodic" ? s.box_y : 0.0, Lz = s.lateral == "periodic" ? s.box_z : 0.0;
+  const double Ly = s.lateral == scene::Lateral::periodic ? s.box_y : 0.0,
+               Lz = s.lateral == scene::Lateral::periodic ? s.box_z : 0.0;
   const sh::ShTransform tr(p);
   std::vector<kernels::Points> surf;
   for (const auto& xi : x) surf.push_back(quadrature::to_points(surface::Surface(tr, xi).position()));
   for (const Eigen::Vector3d& c : centers) {
     require(std::isfinite(c.norm()), "bics probe: a point is not finite");
-    if (s.walls == "two")
+    if (s.walls == scene::Walls::two)
       require(std::abs(c[0]) + radius < 0.5 * s.gap, "probe at " + point_str(c) + ": its sphere of radius " +
                                                          num(radius) + " crosses a wall (walls at x = +-" +
                                                          num(0.5 * s.gap) +
                                                          "); move the point towards x = 0 or lower --radius");
-    if (s.walls == "one")
+    if (s.walls == scene::Walls::one)
       require(c[0] - radius > s.wall, "probe at " + point_str(c) + ": its sphere of radius " + num(radius) +
                                           " crosses the wall at x = " + num(s.wall) +
                                           "; move the point or lower --radius");

@@ -61,7 +61,7 @@ std::vector<CellRow> gather_rows(const std::vector<CellRow>& local, MPI_Comm com
 // the stresslet columns: cells without viscosity contrast, where it is the membrane load's moment
 bool has_stresslets(const scene::Scene& s) {
   bool st = true;
-  for (const auto& c : s.cells) st = st && c.model != "rigid" && c.viscosity_ratio == 1.0;
+  for (const auto& c : s.cells) st = st && c.model != scene::Model::rigid && c.viscosity_ratio == 1.0;
   return st;
 }
 
@@ -71,7 +71,7 @@ struct OutputUnits {
   double length = 1, time = 1, velocity = 1, stresslet = 1;
   std::string l, t, v, s;  // column suffixes ("" in reduced units)
   explicit OutputUnits(const scene::Scene& sc) {
-    if (sc.output.units != "physical") return;
+    if (sc.output.units != scene::OutputUnits::physical) return;
     const double R = sc.units.radius_um, rate = sc.units.shear_rate_per_s, mu = sc.units.viscosity_mPas * 1e-3;
     length = R, time = 1.0 / rate, velocity = R * rate, stresslet = mu * rate * R * R * R;
     l = "_um", t = "_s", v = "_um_per_s", s = "_Pa_um3";
@@ -129,7 +129,8 @@ nlohmann::ordered_json resolved_json(const scene::Scene& s,
                                      const std::vector<std::pair<std::string, std::string>>& def) {
   auto value = [](const std::string& key, const std::string& v) -> nlohmann::ordered_json {
     if (v == "true" || v == "false") return v == "true";
-    for (const char* k : {"numerics.p", "numerics.upsample", "numerics.wall_order", "numerics.precondition_every"})
+    for (const char* k : {"numerics.p", "numerics.upsample", "numerics.load_upsample", "numerics.wall_order",
+                          "numerics.precondition_every"})
       if (key == k) return std::stol(v);
     char* end = nullptr;
     const double d = std::strtod(v.c_str(), &end);
@@ -159,9 +160,9 @@ nlohmann::ordered_json resolved_json(const scene::Scene& s,
   r["numerics"]["t_end"] = s.numerics.t_end;
   r["numerics"]["volume_correction"] = s.numerics.volume_correction;
   if (!s.numerics.kernel_cache.empty()) r["numerics"]["kernel_cache"] = s.numerics.kernel_cache;
-  if (s.walls == "two" && s.lateral == "periodic") {
-    r["numerics"]["wall_smooth"] = s.numerics.wall_smooth;
-    if (s.numerics.wall_smooth == "spectral") r["numerics"]["pair_cutoff"] = s.numerics.pair_cutoff;
+  if (s.walls == scene::Walls::two && s.lateral == scene::Lateral::periodic) {
+    r["numerics"]["wall_smooth"] = scene::name(s.numerics.wall_smooth);
+    if (s.numerics.wall_smooth == scene::WallSmooth::spectral) r["numerics"]["pair_cutoff"] = s.numerics.pair_cutoff;
   }
   r["output"] = {{"every", s.output.every},
                  {"checkpoint_every", s.output.checkpoint_every},
@@ -177,7 +178,7 @@ nlohmann::ordered_json units_json(const scene::Scene& s) {
                               {"time", "1/shear_rate"},
                               {"velocity", "shear_rate R"},
                               {"stress", "mu shear_rate (mu: the suspending fluid's viscosity)"}};
-  if (s.units.system == "physical") {
+  if (s.units.system == scene::UnitSystem::physical) {
     const double R = s.units.radius_um * 1e-6, rate = s.units.shear_rate_per_s, mu = s.units.viscosity_mPas * 1e-3;
     u["SI"] = {{"R_m", R},
                {"time_s", 1.0 / rate},
@@ -185,7 +186,7 @@ nlohmann::ordered_json units_json(const scene::Scene& s) {
                {"stress_Pa", mu * rate},
                {"tension_N_per_m", mu * rate * R}};
   }
-  u["diagnostics_and_surfaces"] = s.output.units == "physical"
+  u["diagnostics_and_surfaces"] = s.output.units == scene::OutputUnits::physical
                                       ? "um, s, um/s, Pa um^3 (the columns' suffixes name them)"
                                       : "R, 1/shear_rate, shear_rate R, mu shear_rate R^3";
   return u;
@@ -303,7 +304,7 @@ int run(const Args& args) {
   }
   if (out_dir.empty()) out_dir = "out/" + fs::path(scene_path).stem().string();
   check_output_directory(out_dir, "-o");
-  if (!s.numerics.kernel_cache.empty() && s.walls == "two") check_cache_file(s.numerics.kernel_cache);
+  if (!s.numerics.kernel_cache.empty() && s.walls == scene::Walls::two) check_cache_file(s.numerics.kernel_cache);
   const fs::path dir(out_dir);
   const bool finished = fs::exists(dir / "summary.json");
   const auto ckpts = checkpoints(dir);
@@ -379,7 +380,7 @@ int run(const Args& args) {
   if (resume || !from.empty()) {
     const io::Checkpoint& c = resume ? resumed : start;
     if (resume) wall_before = c.wall_seconds;
-    const bool adaptive = s.numerics.integrator == "adaptive";
+    const bool adaptive = s.numerics.integrator == scene::Integrator::adaptive;
     const double dt = resume && adaptive ? c.dt : s.numerics.dt;
     const int q = c.shapes[0][0].p;
     if (rank == 0 && resume && !adaptive && std::abs(dt - c.dt) > 1e-12 * c.dt)
@@ -391,10 +392,10 @@ int run(const Args& args) {
                    how.c_str(), dt);
     }
     // the state must lie in this domain (a --from of another gap, or a damaged state)
-    for (std::size_t i = 0; i < c.shapes.size() && s.walls != "none"; ++i) {
+    for (std::size_t i = 0; i < c.shapes.size() && s.walls != scene::Walls::none; ++i) {
       const double lo = surface::extreme_coordinate(c.shapes[i], 0, -1, 2 * q);
       const double hi = surface::extreme_coordinate(c.shapes[i], 0, 1, 2 * q);
-      const bool out = s.walls == "one" ? lo <= s.wall : (lo <= -0.5 * s.gap || hi >= 0.5 * s.gap);
+      const bool out = s.walls == scene::Walls::one ? lo <= s.wall : (lo <= -0.5 * s.gap || hi >= 0.5 * s.gap);
       require(!out, std::string(resume ? "--resume" : "--from") + ": in the state at t = " + std::to_string(c.time) +
                         " cell " + std::to_string(i + 1) + " spans x = " + std::to_string(lo) + " ... " +
                         std::to_string(hi) +
@@ -461,7 +462,7 @@ int run(const Args& args) {
       const std::vector<sh::ShVector> both = io::gather_shapes(sim.shapes(), p, comm);
       if (rank == 0) {
         Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // moves cell 1 to its image nearest cell 2
-        if (s.lateral == "periodic")
+        if (s.lateral == scene::Lateral::periodic)
           shift = {0.0, s.box_y * std::round((now[1].y - now[0].y) / s.box_y),
                    s.box_z * std::round((now[1].z - now[0].z) / s.box_z)};
         gap = surface::min_signed_distance(both[0], both[1], 2 * p, shift);
@@ -484,7 +485,8 @@ int run(const Args& args) {
     if (now.size() == 2) {
       // the minimum image in a periodic box
       double dy = now[1].y - now[0].y, dz = now[1].z - now[0].z;
-      if (s.lateral == "periodic") dy -= s.box_y * std::round(dy / s.box_y), dz -= s.box_z * std::round(dz / s.box_z);
+      if (s.lateral == scene::Lateral::periodic)
+        dy -= s.box_y * std::round(dy / s.box_y), dz -= s.box_z * std::round(dz / s.box_z);
       out << "," << 0.5 * (now[1].x - now[0].x) * L << "," << dy * L << "," << dz * L << "," << gap * L;
     }
     out << "\n";

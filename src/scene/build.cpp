@@ -8,20 +8,20 @@ namespace bics::scene {
 
 RunModel build(const Scene& s, MPI_Comm comm) {
   RunModel m;
-  if (s.walls == "none")
+  if (s.walls == Walls::none)
     m.kernel = std::make_unique<kernels::FreeSpaceKernel>();
-  else if (s.walls == "one")
+  else if (s.walls == Walls::one)
     m.kernel = std::make_unique<kernels::BlakeKernel>(s.wall, 1);
-  else if (s.numerics.kernel == "exact")
+  else if (s.numerics.kernel == KernelEvaluation::exact)
     m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap);
   else {
     kernels::TwoWallTable::Options o;
     o.tol = s.numerics.kernel_tol;
     o.cache = s.numerics.kernel_cache;
     o.comm = comm;
-    if (s.lateral == "periodic") {
+    if (s.lateral == Lateral::periodic) {
       auto k = std::make_unique<kernels::PeriodicTwoWallKernel>(s.gap, o, s.box_y, s.box_z);
-      if (s.numerics.wall_smooth == "spectral") k->enable_spectral_smooth(s.numerics.kernel_tol);
+      if (s.numerics.wall_smooth == WallSmooth::spectral) k->enable_spectral_smooth(s.numerics.kernel_tol);
       m.kernel = std::move(k);
     } else
       m.kernel = std::make_unique<kernels::TwoWallKernel>(s.gap, o);
@@ -33,7 +33,7 @@ RunModel build(const Scene& s, MPI_Comm comm) {
   d.gmres_rtol = s.numerics.gmres_rtol;
   d.near_singular = s.numerics.near_singular;
   d.pair_cutoff = s.numerics.pair_cutoff;
-  if (s.walls == "two" && s.numerics.wall_order != p) d.q_wall = s.numerics.wall_order;
+  if (s.walls == Walls::two && s.numerics.wall_order != p) d.q_wall = s.numerics.wall_order;
   m.solver = std::make_unique<solver::VelocitySolver>(*m.kernel, solver::ShearFlow{s.shear_rate}, d, comm);
   if (s.numerics.semi_implicit())
     m.linear = std::make_unique<solver::VelocitySolver>(*m.kernel, solver::ShearFlow{0.0}, d, comm);
@@ -48,17 +48,17 @@ RunModel build(const Scene& s, MPI_Comm comm) {
     const CellConfig& c = s.cells[i];
     const sh::ShVector x0 = initial_shape(c, p);
     solver::CellSpec spec;
-    if (c.model == "rigid") {
+    if (c.model == Model::rigid) {
       spec.body = solver::Body::rigid_particle();
     } else {
       spec.body = solver::Body::fluid(c.viscosity_ratio);
-      spec.membrane = std::make_unique<membrane::Membrane>(x0, q);
-      if (c.model == "drop") {
+      spec.membrane = std::make_unique<membrane::Membrane>(x0, s.numerics.load_upsample * p);
+      if (c.model == Model::drop) {
         spec.membrane->add(std::make_unique<membrane::SurfaceTensionLaw>(s.shear_rate / c.Ca));
         spec.normal_motion = true;
       } else {
         const double Gs = s.shear_rate / c.Ca;  // Ca = mu gamma_dot R/G_s with mu = R = 1
-        if (c.law == "skalak")
+        if (c.law == Law::skalak)
           spec.membrane->add(std::make_unique<membrane::SkalakLaw>(Gs, c.C));
         else
           spec.membrane->add(std::make_unique<membrane::NeoHookeanLaw>(Gs));
@@ -77,13 +77,13 @@ solver::SimulationOptions simulation_options(const Scene& s) {
   solver::SimulationOptions o;
   o.dt = s.numerics.dt;
   o.volume_correction_above = s.numerics.volume_correction;
-  if (s.numerics.integrator == "heun")
+  if (s.numerics.integrator == Integrator::heun)
     o.stepper = solver::SimulationOptions::Stepper::Heun2;
-  else if (s.numerics.integrator == "rk4")
+  else if (s.numerics.integrator == Integrator::rk4)
     o.stepper = solver::SimulationOptions::Stepper::Classic4;
   else if (s.numerics.semi_implicit()) {
     o.stepper = solver::SimulationOptions::Stepper::SemiImplicit;
-    o.semi.order = s.numerics.integrator == "ros2" ? 2 : 1;
+    o.semi.order = s.numerics.integrator == Integrator::ros2 ? 2 : 1;
     o.semi.precondition_every = s.numerics.precondition_every;
     o.semi.gmres_rtol = s.numerics.gmres_rtol;
   } else {

@@ -123,6 +123,11 @@ class Reader {
     }
     return *s;
   }
+  /// One of an enumeration's names (enums.hpp), def where the key is absent.
+  template <class E>
+  E choice(const std::string& key, E def) const {
+    return *from_name<E>(choice(key, scene::name(def), names<E>()));
+  }
   std::string text(const std::string& key, const std::string& def) const {
     const toml::node* n = t_.get(key);
     if (!n) return def;
@@ -195,7 +200,7 @@ void place_randomly(const toml::table& root, const std::string& name, Scene& s) 
                     std::to_string(s.cells.size()));
   const int count = pl.integer("count", 2, 1, 10000);
   const int seed = pl.integer("seed", 1, 0, 2147483647);
-  const bool periodic = s.lateral == "periodic";
+  const bool periodic = s.lateral == Lateral::periodic;
   double phi = 0.0, Ly = 0.0, Lz = 0.0;
   if (periodic) {
     Ly = s.box_y, Lz = s.box_z;
@@ -209,7 +214,8 @@ void place_randomly(const toml::table& root, const std::string& name, Scene& s) 
     phi = pl.number("area_fraction", 0.1, 0.0, 0.5, true);
     Ly = Lz = std::sqrt(count * M_PI / phi);
   }
-  const double plane = pl.number("plane", 0.0, -1e6, 1e6) / (s.units.system == "physical" ? s.units.radius_um : 1.0);
+  const double plane =
+      pl.number("plane", 0.0, -1e6, 1e6) / (s.units.system == UnitSystem::physical ? s.units.radius_um : 1.0);
   CellConfig tpl = s.cells[0];
   // the template's bounding sphere about its center
   tpl.center = Eigen::Vector3d::Zero();
@@ -263,19 +269,19 @@ void validate_geometry(const Scene& s) {
     boxes.push_back(b);
     // the exact extent across the gap (the grid points alone can miss it)
     const double c = kMinClearance;
-    if (s.walls != "none") {
+    if (s.walls != Walls::none) {
       const double lo = surface::extreme_coordinate(shapes.back(), 0, -1, 2 * p);
-      const double hi = s.walls == "two" ? surface::extreme_coordinate(shapes.back(), 0, 1, 2 * p) : 0.0;
-      if (s.walls == "one" && lo < s.wall + c)
+      const double hi = s.walls == Walls::two ? surface::extreme_coordinate(shapes.back(), 0, 1, 2 * p) : 0.0;
+      if (s.walls == Walls::one && lo < s.wall + c)
         throw Error(where(i) + ": the cell reaches x = " + fmt(lo) + ", closer than " + fmt(c) +
                     " R to the wall at x = " + fmt(s.wall) +
                     " or beyond it; move its center to x >= " + fmt(s.cells[i].center.x() + s.wall + c - lo));
-      if (s.walls == "two" && (lo < -0.5 * s.gap + c || hi > 0.5 * s.gap - c))
+      if (s.walls == Walls::two && (lo < -0.5 * s.gap + c || hi > 0.5 * s.gap - c))
         throw Error(where(i) + ": the cell spans x = " + fmt(lo) + " ... " + fmt(hi) + ", closer than " + fmt(c) +
                     " R to a wall (walls at +-" + fmt(0.5 * s.gap) +
                     ") or beyond it; move its center towards x = 0 or widen [domain] gap");
     }
-    if (s.lateral == "periodic" && (b.sizes().y() >= s.box_y || b.sizes().z() >= s.box_z))
+    if (s.lateral == Lateral::periodic && (b.sizes().y() >= s.box_y || b.sizes().z() >= s.box_z))
       throw Error(where(i) + ": the cell (extent " + fmt(b.sizes().y()) + " x " + fmt(b.sizes().z()) +
                   " in y, z) does not fit in the periodic box " + fmt(s.box_y) + " x " + fmt(s.box_z) +
                   "; enlarge [domain] box");
@@ -285,7 +291,7 @@ void validate_geometry(const Scene& s) {
   for (std::size_t i = 0; i < shapes.size(); ++i)
     for (std::size_t j = 0; j < shapes.size(); ++j) {
       Eigen::Vector3d shift = Eigen::Vector3d::Zero();
-      if (s.lateral == "periodic") {
+      if (s.lateral == Lateral::periodic) {
         const Eigen::Vector3d d = s.cells[i].center - s.cells[j].center;
         shift = {0.0, s.box_y * std::round(d.y() / s.box_y), s.box_z * std::round(d.z() / s.box_z)};
       }
@@ -324,8 +330,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   // units first: in the physical system lengths are in um, times in s, the shear rate in 1/s,
   // moduli and tensions in uN/m, bending moduli in J; everything is converted to R, 1/shear_rate, mu
   const Reader units(sub_table(root, "units", name), name, "[units]", {"system", "radius", "viscosity"}, 1);
-  s.units.system = units.choice("system", "dimensionless", {"dimensionless", "physical"});
-  const bool physical = s.units.system == "physical";
+  s.units.system = units.choice("system", UnitSystem::dimensionless);
+  const bool physical = s.units.system == UnitSystem::physical;
   if (physical) {
     if (!units.has("radius")) units.fail("radius", "physical units need the cell radius R in um, e.g. radius = 3.91");
     if (!units.has("viscosity"))
@@ -349,16 +355,16 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   const double L = physical ? s.units.radius_um : 1.0;  // lengths are given in this unit
 
   const Reader dom(sub_table(root, "domain", name), name, "[domain]", {"walls", "wall", "gap", "lateral", "box"}, 1);
-  s.walls = dom.choice("walls", "none", {"none", "one", "two"});
+  s.walls = dom.choice("walls", Walls::none);
   s.wall = dom.number("wall", 0.0, -1e6, 1e6) / L;
-  if (s.walls == "two") {
+  if (s.walls == Walls::two) {
     if (!dom.has("gap")) dom.fail("gap", "two walls need the gap W (in units of R), e.g. gap = 3.0");
     s.gap = dom.number("gap", 0.0, 0.0, 1e6, true) / L;
   } else if (dom.has("gap")) {
     dom.fail("gap", "a gap applies only to walls = \"two\"");
   }
-  s.lateral = dom.choice("lateral", "unbounded", {"unbounded", "periodic"});
-  if (s.lateral == "periodic") {
+  s.lateral = dom.choice("lateral", Lateral::unbounded);
+  if (s.lateral == Lateral::periodic) {
     if (!dom.has("box")) dom.fail("box", "a periodic domain needs its box, e.g. box = [18.0, 36.0] (L_y, L_z)");
     const auto b = dom.numbers("box", 2, {0, 0});
     s.box_y = b[0] / L;
@@ -376,17 +382,17 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   }
   const double T = physical ? s.units.shear_rate_per_s : 1.0;  // times given in s: t gamma_dot
 
-  const Reader num(
-      sub_table(root, "numerics", name), name, "[numerics]",
-      {"p", "upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol", "near_singular", "kernel", "kernel_tol",
-       "kernel_cache", "wall_order", "wall_smooth", "pair_cutoff", "precondition_every", "volume_correction"},
-      1);
+  const Reader num(sub_table(root, "numerics", name), name, "[numerics]",
+                   {"p", "upsample", "load_upsample", "integrator", "dt", "tolerance", "t_end", "gmres_rtol",
+                    "near_singular", "kernel", "kernel_tol", "kernel_cache", "wall_order", "wall_smooth", "pair_cutoff",
+                    "precondition_every", "volume_correction"},
+                   1);
   s.numerics.p = num.integer("p", 12, 4, 64);
   s.numerics.upsample = num.integer("upsample", 2, 1, 4);
   if (s.numerics.p * s.numerics.upsample > 128)
     num.fail("upsample", "p x upsample = " + std::to_string(s.numerics.p * s.numerics.upsample) +
                              " exceeds 128; lower p or upsample");
-  s.numerics.integrator = num.choice("integrator", "rk4", {"heun", "rk4", "adaptive", "semi-implicit", "ros2"});
+  s.numerics.integrator = num.choice("integrator", Integrator::rk4);
   s.numerics.dt = num.number("dt", 0.005 / T, 0.0, 10.0 / T, true) * T;
   s.numerics.tolerance = num.number("tolerance", 1e-4, 0.0, 0.1, true);
   s.numerics.t_end = num.number("t_end", 1.0 / T, 0.0, 1e7 / T, true) * T;
@@ -395,24 +401,27 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   // below the steps' own error
   s.numerics.gmres_rtol = num.number("gmres_rtol", s.numerics.semi_implicit() ? 1e-8 : 1e-10, 0.0, 1e-2, true);
   s.numerics.near_singular = num.boolean("near_singular", true);
-  s.numerics.kernel = num.choice("kernel", "fast", {"fast", "exact"});
+  s.numerics.kernel = num.choice("kernel", KernelEvaluation::fast);
   s.numerics.kernel_tol = num.number("kernel_tol", 1e-6, 1e-11, 1e-3, false);
   s.numerics.kernel_cache = num.text("kernel_cache", "");
   s.numerics.wall_order = num.integer("wall_order", s.numerics.p, 2, s.numerics.p);
   // "auto": the spectral smooth part where it pays (spectral_smooth_pays), the table otherwise
-  s.numerics.wall_smooth = num.choice("wall_smooth", "auto", {"auto", "table", "spectral"});
+  const std::string wall_smooth = num.choice("wall_smooth", "auto", {"auto", "table", "spectral"});
   s.numerics.pair_cutoff = num.boolean("pair_cutoff", true);
-  if (s.numerics.wall_smooth == "auto")
-    s.numerics.wall_smooth = s.walls == "two" && s.lateral == "periodic" && s.numerics.kernel == "fast" &&
+  if (wall_smooth == "auto")
+    s.numerics.wall_smooth = s.walls == Walls::two && s.lateral == Lateral::periodic &&
+                                     s.numerics.kernel == KernelEvaluation::fast &&
                                      spectral_smooth_pays(s.box_y, s.box_z)
-                                 ? "spectral"
-                                 : "table";
-  else if (s.numerics.wall_smooth == "spectral") {
-    if (s.walls != "two" || s.lateral != "periodic")
+                                 ? WallSmooth::spectral
+                                 : WallSmooth::table;
+  else
+    s.numerics.wall_smooth = *from_name<WallSmooth>(wall_smooth);
+  if (s.numerics.wall_smooth == WallSmooth::spectral) {
+    if (s.walls != Walls::two || s.lateral != Lateral::periodic)
       num.fail("wall_smooth",
                "the spectral smooth part is for the periodic box between two walls ([domain] walls = \"two\", "
                "lateral = \"periodic\"); remove the key");
-    if (s.numerics.kernel == "exact")
+    if (s.numerics.kernel == KernelEvaluation::exact)
       num.fail("wall_smooth", "applies to the fast kernel; remove kernel = \"exact\" or this key");
     if (0.5 * std::min(s.box_y, s.box_z) - 2.6 <= 1.0)
       num.fail("wall_smooth",
@@ -423,7 +432,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   if (num.has("precondition_every") && !s.numerics.semi_implicit())
     num.fail("precondition_every",
              "applies to the semi-implicit integrators only (integrator = \"semi-implicit\" or \"ros2\")");
-  if (s.walls != "two" &&
+  if (s.walls != Walls::two &&
       (num.has("kernel") || num.has("kernel_tol") || num.has("kernel_cache") || num.has("wall_order")))
     num.fail(num.has("kernel")         ? "kernel"
              : num.has("kernel_tol")   ? "kernel_tol"
@@ -438,8 +447,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.output.checkpoints_kept = out.integer("checkpoints_kept", 2, 0, 1000000);
   s.output.surfaces = out.boolean("surfaces", true);
   s.output.surfaces_every = out.number("surfaces_every", 1.0 / T, 0.0, 1e7 / T, true) * T;
-  s.output.units = out.choice("units", "reduced", {"reduced", "physical"});
-  if (s.output.units == "physical" && s.units.system != "physical")
+  s.output.units = out.choice("units", OutputUnits::reduced);
+  if (s.output.units == OutputUnits::physical && s.units.system != UnitSystem::physical)
     out.fail("units",
              "\"physical\" needs the scene in physical units, a [units] table with system = \"physical\" (radius_um, "
              "viscosity_mPas, shear_rate_per_s: docs/user-guide.md); or leave it out for output in R and 1/shear_rate");
@@ -463,13 +472,13 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     CellConfig cc;
     cc.line = line;
     if (!c.has("model")) c.fail("model", "each cell needs a model: \"capsule\", \"rbc\", \"drop\" or \"rigid\"");
-    cc.model = c.choice("model", "", {"capsule", "rbc", "drop", "rigid"});
-    const double nu_def = cc.model == "capsule" ? 0.98 : cc.model == "rbc" ? 0.64 : 1.0;
-    if (cc.model == "rbc")
+    cc.model = c.choice("model", Model::capsule);
+    const double nu_def = cc.model == Model::capsule ? 0.98 : cc.model == Model::rbc ? 0.64 : 1.0;
+    if (cc.model == Model::rbc)
       cc.reduced_volume = c.number("reduced_volume", nu_def, 0.3, 0.74);
     else
       cc.reduced_volume = c.number("reduced_volume", nu_def, 0.0, 1.0, true);
-    const bool elastic = cc.model == "capsule" || cc.model == "rbc";
+    const bool elastic = cc.elastic();
     // mu gamma_dot R in N/m for the physical system
     const double stress_scale =
         physical ? s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s * s.units.radius_um * 1e-6 : 0.0;
@@ -478,7 +487,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
         if (c.has(k))
           c.fail(k,
                  std::string("in physical units give the moduli instead: shear_modulus (uN/m), bending_modulus (J)") +
-                     (cc.model == "drop" ? ", surface_tension (uN/m)" : ""));
+                     (cc.model == Model::drop ? ", surface_tension (uN/m)" : ""));
     } else {
       for (const char* k : {"shear_modulus", "bending_modulus", "surface_tension"})
         if (c.has(k))
@@ -490,10 +499,10 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       if (!c.has("shear_modulus"))
         c.fail("shear_modulus", "an elastic cell needs its shear modulus G_s in uN/m, e.g. 5.3");
       const double Gs = c.number("shear_modulus", 1.0, 0.0, 1e9, true) * 1e-6;
-      cc.law = c.choice("law", "skalak", {"skalak", "neo-hookean"});
+      cc.law = c.choice("law", Law::skalak);
       cc.Ca = stress_scale / Gs;
-      cc.C = c.number("C", cc.law == "skalak" ? 1.0 : 0.0, -0.5, 1e6, true);
-      if (cc.law == "neo-hookean" && c.has("C"))
+      cc.C = c.number("C", cc.law == Law::skalak ? 1.0 : 0.0, -0.5, 1e6, true);
+      if (cc.law == Law::neo_hookean && c.has("C"))
         c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
       if (c.has("kappa_alpha_over_kappa_s"))
         c.fail("kappa_alpha_over_kappa_s", "use it with Ca_shen2018; with a shear modulus, set C");
@@ -501,13 +510,13 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       cc.bending = c.number("bending_modulus", 0.0, 0.0, 1e-9) / (Gs * R * R);
       cc.spontaneous_curvature = c.number("spontaneous_curvature", 0.0, -1e3, 1e3);
       if (cc.Ca > 1e3) c.fail("shear_modulus", "gives Ca = " + fmt(cc.Ca) + " > 1000; check the units (uN/m)");
-    } else if (physical && cc.model == "drop") {
+    } else if (physical && cc.model == Model::drop) {
       if (!c.has("surface_tension")) c.fail("surface_tension", "a drop needs its surface tension in uN/m");
       cc.Ca = stress_scale / (c.number("surface_tension", 1.0, 0.0, 1e12, true) * 1e-6);
       if (cc.Ca > 1e3) c.fail("surface_tension", "gives Ca = " + fmt(cc.Ca) + " > 1000; check the units (uN/m)");
     }
     if (!physical && elastic) {
-      cc.law = c.choice("law", "skalak", {"skalak", "neo-hookean"});
+      cc.law = c.choice("law", Law::skalak);
       if (c.has("Ca_shen2018")) {
         if (c.has("Ca"))
           c.fail("Ca_shen2018", "give either Ca (with G_s) or Ca_shen2018 (the paper's, with kappa_s), not both");
@@ -524,8 +533,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
         cc.Ca = c.number("Ca", 0.1, 0.0, 1e3, true);
         if (c.has("kappa_alpha_over_kappa_s"))
           c.fail("kappa_alpha_over_kappa_s", "use it with Ca_shen2018; with Ca, set C");
-        cc.C = c.number("C", cc.law == "skalak" ? 1.0 : 0.0, -0.5, 1e6, true);
-        if (cc.law == "neo-hookean" && c.has("C"))
+        cc.C = c.number("C", cc.law == Law::skalak ? 1.0 : 0.0, -0.5, 1e6, true);
+        if (cc.law == Law::neo_hookean && c.has("C"))
           c.fail("C", "the neo-Hookean law has no area-dilation ratio; remove C");
       }
       cc.bending = c.number("bending", 0.0, 0.0, 1e6);
@@ -534,17 +543,17 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     if (!elastic) {
       for (const char* k : {"law", "C", "Ca_shen2018", "kappa_alpha_over_kappa_s", "bending", "spontaneous_curvature",
                             "shear_modulus", "bending_modulus"})
-        if (c.has(k)) c.fail(k, "does not apply to a " + cc.model + " (only to capsules and RBCs)");
-      if (cc.model == "drop" && !physical) {
+        if (c.has(k)) c.fail(k, "does not apply to a " + scene::name(cc.model) + " (only to capsules and RBCs)");
+      if (cc.model == Model::drop && !physical) {
         if (!c.has("Ca")) c.fail("Ca", "a drop needs its capillary number Ca = mu gamma_dot R/sigma");
         cc.Ca = c.number("Ca", 0.1, 0.0, 1e3, true);
-      } else if (cc.model == "rigid" && c.has("Ca")) {
+      } else if (cc.model == Model::rigid && c.has("Ca")) {
         c.fail("Ca", "a rigid particle has no capillary number; remove Ca");
-      } else if (cc.model == "rigid" && c.has("surface_tension")) {
+      } else if (cc.model == Model::rigid && c.has("surface_tension")) {
         c.fail("surface_tension", "does not apply to a rigid particle");
       }
     }
-    if (cc.model == "rigid" && c.has("viscosity_ratio"))
+    if (cc.model == Model::rigid && c.has("viscosity_ratio"))
       c.fail("viscosity_ratio", "a rigid particle has no viscosity ratio");
     cc.viscosity_ratio = c.number("viscosity_ratio", 1.0, 0.0, 1e6, true);
     const auto ctr = c.numbers("center", 3, {0, 0, 0});
@@ -552,7 +561,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     const auto ax = c.numbers("axis", 3, {0, 0, 1});
     cc.axis = Eigen::Vector3d(ax[0], ax[1], ax[2]);
     if (cc.axis.norm() == 0) c.fail("axis", "the axis must be a nonzero vector");
-    if (cc.model == "rbc" && s.numerics.p < 6)
+    if (cc.model == Model::rbc && s.numerics.p < 6)
       num.fail("p", "RBC shapes need p >= 6 (the Evans-Fung surface has degree 5)");
     s.cells.push_back(cc);
   }
@@ -562,31 +571,41 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   // at p = 6 within a quarter of one, while upsample 3 holds it at p = 8. Upsample 2 is tested up
   // to C = 10.
   bool stiff_area = false;
-  for (const auto& c : s.cells)
-    stiff_area = stiff_area || ((c.model == "rbc" || c.model == "capsule") && c.law == "skalak" && c.C > 10);
+  for (const auto& c : s.cells) stiff_area = stiff_area || (c.elastic() && c.law == Law::skalak && c.C > 10);
   if (stiff_area && !num.has("upsample")) {
     s.numerics.upsample = 3;
     if (s.numerics.p * s.numerics.upsample > 128)
       num.fail("p", "a Skalak membrane with C > 10 needs upsample 3, and p x 3 exceeds 128; lower p");
-  } else if (stiff_area && s.numerics.upsample < 3) {
-    s.notes.push_back("upsample = " + std::to_string(s.numerics.upsample) +
+  }
+  // the membrane loads' grid: its nonlinear products alias on coarse grids, and at p = 6 the
+  // capsule pair at W = 3 moves by 0.7 % from loads on 2p to 3p, while finer quadrature grids
+  // change it by 1e-5 (docs/validation.md); it costs little next to the velocity
+  s.numerics.load_upsample = num.integer("load_upsample", s.numerics.upsample, 1, 8);
+  if (s.numerics.load_upsample < s.numerics.upsample)
+    num.fail("load_upsample",
+             "must be at least upsample (" + std::to_string(s.numerics.upsample) + "); raise it or remove the key");
+  if (s.numerics.p * s.numerics.load_upsample > 128)
+    num.fail("load_upsample", "p x load_upsample = " + std::to_string(s.numerics.p * s.numerics.load_upsample) +
+                                  " exceeds 128; lower p or load_upsample");
+  if (stiff_area && s.numerics.load_upsample < 3)
+    s.notes.push_back(std::string(s.numerics.load_upsample != s.numerics.upsample ? "load_upsample" : "upsample") +
+                      " = " + std::to_string(s.numerics.load_upsample) +
                       " with a Skalak membrane of C > 10: its loads alias (a C = 200 red cell goes unstable within two "
                       "strain units at upsample 2); the default for such cells is 3 (docs/membrane.md)");
-  }
   if (s.numerics.semi_implicit())
     for (const auto& c : s.cells)
-      if (c.model == "rigid" || c.viscosity_ratio != 1.0)
+      if (c.model == Model::rigid || c.viscosity_ratio != 1.0)
         num.fail("integrator",
                  "the semi-implicit scheme handles deformable cells with viscosity_ratio 1 only; "
                  "use \"rk4\" or \"adaptive\" for cell " +
                      std::to_string(c.line));
   place_randomly(root, name, s);
   validate_geometry(s);
-  if (s.lateral == "periodic") {
-    if (s.walls != "two")
+  if (s.lateral == Lateral::periodic) {
+    if (s.walls != Walls::two)
       dom.fail("lateral",
                "periodic boxes are implemented between two walls only; set walls = \"two\" or lateral = \"unbounded\"");
-    if (s.numerics.kernel == "exact")
+    if (s.numerics.kernel == KernelEvaluation::exact)
       num.fail("kernel", "a periodic box needs the tabulated kernel; remove kernel = \"exact\"");
   }
   return s;
@@ -594,7 +613,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
 
 sh::ShVector initial_shape(const CellConfig& c, int p) {
   sh::ShVector x;
-  if (c.model == "rbc")
+  if (c.model == Model::rbc)
     x = surface::shapes::rbc_reference(p, c.reduced_volume);
   else if (c.reduced_volume < 1.0)
     x = surface::shapes::capsule_reference(p, c.reduced_volume);
@@ -615,22 +634,22 @@ Scene load_scene(const std::string& path) {
 
 std::vector<std::string> active_effects(const Scene& s) {
   std::vector<std::string> e;
-  e.push_back(s.walls == "none" ? "unbounded shear flow (free-space kernel)"
-              : s.walls == "one"
-                  ? "one wall at x = " + fmt(s.wall) + " (Blake kernel)"
-                  : "two walls, gap W = " + fmt(s.gap) + " (Liron-Mochon kernel, " +
-                        (s.numerics.kernel == "exact" ? std::string("exact quadrature: slow, for reference")
-                                                      : "tabulated to " + fmt(s.numerics.kernel_tol)) +
-                        ")");
-  if (s.lateral == "periodic") e.push_back("lateral periodicity " + fmt(s.box_y) + " x " + fmt(s.box_z));
+  e.push_back(s.walls == Walls::none  ? "unbounded shear flow (free-space kernel)"
+              : s.walls == Walls::one ? "one wall at x = " + fmt(s.wall) + " (Blake kernel)"
+                                      : "two walls, gap W = " + fmt(s.gap) + " (Liron-Mochon kernel, " +
+                                            (s.numerics.kernel == KernelEvaluation::exact
+                                                 ? std::string("exact quadrature: slow, for reference")
+                                                 : "tabulated to " + fmt(s.numerics.kernel_tol)) +
+                                            ")");
+  if (s.lateral == Lateral::periodic) e.push_back("lateral periodicity " + fmt(s.box_y) + " x " + fmt(s.box_z));
   bool contrast = false, rigid = false, elastic = false, area = false, bend = false, tension = false;
   for (const auto& c : s.cells) {
-    contrast = contrast || (c.model != "rigid" && c.viscosity_ratio != 1.0);
-    rigid = rigid || c.model == "rigid";
-    elastic = elastic || c.model == "capsule" || c.model == "rbc";
-    area = area || ((c.model == "capsule" || c.model == "rbc") && c.law == "skalak");
+    contrast = contrast || (c.model != Model::rigid && c.viscosity_ratio != 1.0);
+    rigid = rigid || c.model == Model::rigid;
+    elastic = elastic || c.elastic();
+    area = area || (c.elastic() && c.law == Law::skalak);
     bend = bend || c.bending > 0;
-    tension = tension || c.model == "drop";
+    tension = tension || c.model == Model::drop;
   }
   if (elastic) e.push_back("shear elasticity");
   if (area) e.push_back("area dilation (Skalak)");
@@ -659,23 +678,24 @@ std::vector<std::pair<std::string, std::string>> definition(const Scene& s) {
     r.append(num(v.x())).append(", ").append(num(v.y())).append(", ").append(num(v.z())).append("]");
     return r;
   };
-  d.emplace_back("domain.walls", s.walls);
-  if (s.walls == "one") d.emplace_back("domain.wall", num(s.wall));
-  if (s.walls == "two") d.emplace_back("domain.gap", num(s.gap));
-  d.emplace_back("domain.lateral", s.lateral);
-  if (s.lateral == "periodic")
+  d.emplace_back("domain.walls", scene::name(s.walls));
+  if (s.walls == Walls::one) d.emplace_back("domain.wall", num(s.wall));
+  if (s.walls == Walls::two) d.emplace_back("domain.gap", num(s.gap));
+  d.emplace_back("domain.lateral", scene::name(s.lateral));
+  if (s.lateral == Lateral::periodic)
     d.emplace_back("domain.box", std::string("[").append(num(s.box_y)).append(", ").append(num(s.box_z)).append("]"));
   d.emplace_back("flow.shear_rate", num(s.shear_rate));
   d.emplace_back("cells", std::to_string(s.cells.size()));
   const Numerics& n = s.numerics;
   d.emplace_back("numerics.p", std::to_string(n.p));
   d.emplace_back("numerics.upsample", std::to_string(n.upsample));
-  d.emplace_back("numerics.integrator", n.integrator);
-  if (n.integrator == "adaptive") d.emplace_back("numerics.tolerance", num(n.tolerance));
+  if (n.load_upsample != n.upsample) d.emplace_back("numerics.load_upsample", std::to_string(n.load_upsample));
+  d.emplace_back("numerics.integrator", scene::name(n.integrator));
+  if (n.integrator == Integrator::adaptive) d.emplace_back("numerics.tolerance", num(n.tolerance));
   d.emplace_back("numerics.gmres_rtol", num(n.gmres_rtol));
   d.emplace_back("numerics.near_singular", n.near_singular ? "true" : "false");
-  if (s.walls == "two") {
-    d.emplace_back("numerics.kernel", n.kernel);
+  if (s.walls == Walls::two) {
+    d.emplace_back("numerics.kernel", scene::name(n.kernel));
     d.emplace_back("numerics.kernel_tol", num(n.kernel_tol));
     d.emplace_back("numerics.wall_order", std::to_string(n.wall_order));
   }
@@ -683,17 +703,17 @@ std::vector<std::pair<std::string, std::string>> definition(const Scene& s) {
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
     const CellConfig& c = s.cells[i];
     const std::string k = "cell" + std::to_string(i + 1) + ".";
-    d.emplace_back(k + "model", c.model);
+    d.emplace_back(k + "model", scene::name(c.model));
     d.emplace_back(k + "reduced_volume", num(c.reduced_volume));
-    if (c.model == "capsule" || c.model == "rbc") {
-      d.emplace_back(k + "law", c.law);
+    if (c.elastic()) {
+      d.emplace_back(k + "law", scene::name(c.law));
       d.emplace_back(k + "Ca", num(c.Ca));
-      if (c.law == "skalak") d.emplace_back(k + "C", num(c.C));
+      if (c.law == Law::skalak) d.emplace_back(k + "C", num(c.C));
       d.emplace_back(k + "bending", num(c.bending));
       d.emplace_back(k + "spontaneous_curvature", num(c.spontaneous_curvature));
     }
-    if (c.model == "drop") d.emplace_back(k + "Ca", num(c.Ca));
-    if (c.model != "rigid") d.emplace_back(k + "viscosity_ratio", num(c.viscosity_ratio));
+    if (c.model == Model::drop) d.emplace_back(k + "Ca", num(c.Ca));
+    if (c.model != Model::rigid) d.emplace_back(k + "viscosity_ratio", num(c.viscosity_ratio));
     d.emplace_back(k + "center", vec(c.center));
     d.emplace_back(k + "axis", vec(c.axis));
   }
@@ -704,22 +724,24 @@ std::string describe(const Scene& s) {
   std::ostringstream o;
   o << "scene " << s.file << "\n";
   o << "domain: walls = " << s.walls;
-  if (s.walls == "one") o << " at x = " << s.wall << " (fluid at x > " << s.wall << ")";
-  if (s.walls == "two") o << ", gap W = " << s.gap << " R";
+  if (s.walls == Walls::one) o << " at x = " << s.wall << " (fluid at x > " << s.wall << ")";
+  if (s.walls == Walls::two) o << ", gap W = " << s.gap << " R";
   o << ", lateral " << s.lateral;
-  if (s.lateral == "periodic") o << " (box L_y x L_z = " << s.box_y << " x " << s.box_z << ")";
+  if (s.lateral == Lateral::periodic) o << " (box L_y x L_z = " << s.box_y << " x " << s.box_z << ")";
   o << "\n";
   o << "flow: shear rate " << s.shear_rate << " (u = shear_rate x e_z); units: R = 1, 1/shear rate, mu = 1\n";
   if (!s.placement.empty()) o << "placement: " << s.placement << "\n";
-  if (s.units.system == "physical")
+  if (s.units.system == UnitSystem::physical)
     o << "physical units: R = " << s.units.radius_um << " um, mu = " << s.units.viscosity_mPas << " mPa s, shear rate "
       << s.units.shear_rate_per_s << " 1/s: time unit " << 1.0 / s.units.shear_rate_per_s
       << " s, stress unit mu gamma_dot = " << s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s
       << " Pa, tension unit mu gamma_dot R = "
       << s.units.viscosity_mPas * 1e-3 * s.units.shear_rate_per_s * s.units.radius_um << " uN/m\n";
-  o << "numerics: p = " << s.numerics.p << ", evaluation grids of order " << s.numerics.p * s.numerics.upsample
-    << ", integrator " << s.numerics.integrator << ", dt = " << s.numerics.dt;
-  if (s.numerics.integrator == "adaptive") o << ", tolerance " << s.numerics.tolerance;
+  o << "numerics: p = " << s.numerics.p << ", evaluation grids of order " << s.numerics.p * s.numerics.upsample;
+  if (s.numerics.load_upsample != s.numerics.upsample)
+    o << " (membrane loads " << s.numerics.p * s.numerics.load_upsample << ")";
+  o << ", integrator " << s.numerics.integrator << ", dt = " << s.numerics.dt;
+  if (s.numerics.integrator == Integrator::adaptive) o << ", tolerance " << s.numerics.tolerance;
   if (s.numerics.semi_implicit()) {
     if (s.numerics.precondition_every > 0)
       o << ", per-cell preconditioner rebuilt every " << s.numerics.precondition_every << " steps";
@@ -728,7 +750,7 @@ std::string describe(const Scene& s) {
   }
   if (s.numerics.wall_order != s.numerics.p)
     o << ", smooth wall part on the order-" << s.numerics.wall_order << " grid";
-  if (s.numerics.wall_smooth == "spectral")
+  if (s.numerics.wall_smooth == WallSmooth::spectral)
     o << ", smooth wall part by its Ewald-type split (spectral"
       << (s.numerics.pair_cutoff ? ", pair cutoff)" : ", every pair)");
   if (s.numerics.volume_correction > 0) o << ", volume corrected above |dV/V0| = " << s.numerics.volume_correction;
@@ -738,23 +760,23 @@ std::string describe(const Scene& s) {
     << (s.output.checkpoints_kept == 0 ? " (all kept)"
                                        : " (the newest " + std::to_string(s.output.checkpoints_kept) + " kept)");
   if (s.output.surfaces) o << ", surfaces (run.h5, run.xmf) every " << s.output.surfaces_every;
-  if (s.output.units == "physical") o << "; written in um, s and Pa";
+  if (s.output.units == OutputUnits::physical) o << "; written in um, s and Pa";
   o << "\n";
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
     const CellConfig& c = s.cells[i];
     o << "cell " << i + 1 << " (line " << c.line << "): " << c.model << ", reduced volume " << c.reduced_volume
       << ", center (" << c.center.x() << ", " << c.center.y() << ", " << c.center.z() << ")";
-    if (c.model == "capsule" || c.model == "rbc") {
+    if (c.elastic()) {
       o << ", " << c.law << " Ca = " << c.Ca;
-      if (c.law == "skalak") o << ", C = " << c.C;
+      if (c.law == Law::skalak) o << ", C = " << c.C;
       if (c.bending > 0) o << ", kb = " << c.bending;
     }
-    if (c.model == "drop") o << ", Ca = " << c.Ca;
-    if (c.model != "rigid") o << ", lambda = " << c.viscosity_ratio;
+    if (c.model == Model::drop) o << ", Ca = " << c.Ca;
+    if (c.model != Model::rigid) o << ", lambda = " << c.viscosity_ratio;
     o << "\n";
     if (c.from_paper) o << membrane::describe_shen2018_conversion({1.0, c.kappa_ratio, 0.0}, c.Ca_shen2018);
   }
-  if (s.walls == "one") {
+  if (s.walls == Walls::one) {
     double hmin = 1e300;
     for (const auto& c : s.cells) hmin = std::min(hmin, c.center.x() - s.wall);
     o << "dimensionless groups: R/h (closest cell) = " << 1.0 / hmin << "\n";

@@ -20,13 +20,13 @@ scene::Scene parse(const std::string& text) { return scene::parse_scene(text, "t
 TEST_CASE("Scene: a minimal scene resolves to documented defaults", "[scene]") {
   const scene::Scene s = parse(capsule);
   REQUIRE(s.cells.size() == 1);
-  CHECK(s.walls == "none");
+  CHECK(s.walls == scene::Walls::none);
   CHECK(s.shear_rate == 1.0);
   CHECK(s.cells[0].reduced_volume == 0.98);
-  CHECK(s.cells[0].law == "skalak");
+  CHECK(s.cells[0].law == scene::Law::skalak);
   CHECK(s.cells[0].C == 1.0);
   CHECK(s.numerics.p == 12);
-  CHECK(s.numerics.integrator == "rk4");
+  CHECK(s.numerics.integrator == scene::Integrator::rk4);
   const auto e = scene::active_effects(s);
   CHECK(std::find(e.begin(), e.end(), "no linear solve: every velocity is an explicit integral") != e.end());
   for (const auto& x : e) CHECK_THAT(x, !Contains("cell-cell"));
@@ -177,12 +177,14 @@ TEST_CASE("Scene: resolution and box checks", "[scene]") {
   CHECK_THROWS_WITH(parse("[numerics]\nwall_order = 6\n" + capsule), Contains("two-wall kernel only"));
   // the smooth wall part by its Ewald-type split: the periodic box between two walls (any
   // wall_order), the fast kernel, a box that keeps the cells' images apart
-  CHECK(parse(pbox + capsule).numerics.wall_smooth == "spectral");  // auto: the box 18 x 36
-  CHECK(parse(pbox + "[numerics]\nwall_smooth = \"table\"\n" + capsule).numerics.wall_smooth == "table");
+  CHECK(parse(pbox + capsule).numerics.wall_smooth == scene::WallSmooth::spectral);  // auto: the box 18 x 36
+  CHECK(parse(pbox + "[numerics]\nwall_smooth = \"table\"\n" + capsule).numerics.wall_smooth ==
+        scene::WallSmooth::table);
   CHECK(parse("[domain]\nwalls = \"two\"\ngap = 3.0\nlateral = \"periodic\"\nbox = [9, 16]\n" + capsule)
-            .numerics.wall_smooth == "table");  // auto: a box below 12 R
-  CHECK(parse(two + capsule).numerics.wall_smooth == "table");
-  CHECK(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule).numerics.wall_smooth == "spectral");
+            .numerics.wall_smooth == scene::WallSmooth::table);  // auto: a box below 12 R
+  CHECK(parse(two + capsule).numerics.wall_smooth == scene::WallSmooth::table);
+  CHECK(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule).numerics.wall_smooth ==
+        scene::WallSmooth::spectral);
   CHECK_THAT(scene::describe(parse(pbox + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule)),
              Contains("Ewald-type split"));
   CHECK_THROWS_WITH(parse(two + "[numerics]\nwall_smooth = \"spectral\"\n" + capsule),
@@ -306,4 +308,30 @@ TEST_CASE("Scene: Skalak membranes with C > 10 default to upsample 3, and upsamp
   CHECK_THAT(scene::describe(parse("[numerics]\np = 8\n" + skalak + "C = 200.0\n")), !Contains("note:"));
   CHECK_THROWS_WITH(parse("[numerics]\np = 48\n" + skalak + "C = 200.0\n"),
                     Contains("needs upsample 3, and p x 3 exceeds 128"));
+}
+
+TEST_CASE("Scene: the membrane loads' grid follows upsample unless load_upsample is given", "[scene]") {
+  const scene::Scene d = parse("[numerics]\np = 6\n" + capsule);
+  CHECK(d.numerics.load_upsample == 2);
+  auto has_key = [](const scene::Scene& s) {
+    for (const auto& [k, v] : scene::definition(s))
+      if (k == "numerics.load_upsample") return true;
+    return false;
+  };
+  CHECK_FALSE(has_key(d));  // the definition of earlier runs, whose loads shared the grid, is unchanged
+  CHECK(parse("[numerics]\np = 6\nupsample = 3\n" + capsule).numerics.load_upsample == 3);
+  const scene::Scene l = parse("[numerics]\np = 6\nload_upsample = 4\n" + capsule);
+  CHECK(l.numerics.upsample == 2);
+  CHECK(l.numerics.load_upsample == 4);
+  CHECK(has_key(l));
+  CHECK_THAT(scene::describe(l), Contains("evaluation grids of order 12 (membrane loads 24)"));
+  CHECK_THROWS_WITH(parse("[numerics]\np = 6\nupsample = 3\nload_upsample = 2\n" + capsule),
+                    Contains("load_upsample") && Contains("must be at least upsample (3)"));
+  CHECK_THROWS_WITH(parse("[numerics]\np = 40\nload_upsample = 4\n" + capsule),
+                    Contains("p x load_upsample = 160 exceeds 128"));
+  // with the loads on 3p a stiff Skalak membrane is not noted, at 2 it is, by the key that set it
+  const std::string skalak =
+      "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nCa = 0.15\nC = 200.0\n";
+  CHECK_THAT(scene::describe(parse("[numerics]\np = 8\nupsample = 2\nload_upsample = 3\n" + skalak)),
+             !Contains("note:"));
 }

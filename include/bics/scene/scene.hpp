@@ -6,14 +6,15 @@
 
 #include <string>
 #include <vector>
+#include "bics/scene/enums.hpp"
 #include "bics/sh/coeffs.hpp"
 
 namespace bics::scene {
 
 struct CellConfig {
-  std::string model;          // "capsule", "rbc", "drop", "rigid"
+  Model model = Model::capsule;
   double reduced_volume = 0;  // capsule: 0.98, rbc: 0.64; drop/rigid: 1 (sphere) unless set
-  std::string law;            // capsule/rbc: "skalak" (default) or "neo-hookean"
+  Law law = Law::skalak;      // capsule/rbc (drops and rigid particles have none)
   double Ca = 0;              // capsule/rbc: mu gamma_dot R/G_s; drop: mu gamma_dot R/sigma
   double C = 0;               // Skalak area-dilation ratio K_alpha/G_s
   bool from_paper = false;    // Ca and C were given as the paper's (Ca_shen2018, kappa_alpha/kappa_s)
@@ -24,28 +25,30 @@ struct CellConfig {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // direction of the reference shape's symmetry axis
   int line = 0;                                     // line of its [[cell]] header in the scene file
+  /// A membrane with an elastic law: a capsule or an RBC.
+  bool elastic() const { return model == Model::capsule || model == Model::rbc; }
 };
 
 struct Numerics {
   int p = 12;
-  int upsample = 2;                // evaluation grids of order upsample * p
-  std::string integrator = "rk4";  // "heun", "rk4", "adaptive"
+  int upsample = 2;       // the quadrature grids (far field, rotated singular grid) of order upsample * p
+  int load_upsample = 2;  // the membrane loads' grid of order load_upsample * p (default: upsample)
+  Integrator integrator = Integrator::rk4;
   double dt = 0.005;
   double tolerance = 1e-4;  // adaptive: rtol
   double t_end = 1.0;
   double gmres_rtol = 1e-10;
   bool near_singular = true;
-  std::string kernel = "fast";  // two walls: "fast" (tabulated) or "exact" (quadrature, reference only)
-  double kernel_tol = 1e-6;     // two walls: accuracy of the tabulated kernel
-  std::string kernel_cache;     // two walls: HDF5 file caching the table ("" = build every run)
-  int wall_order = 12;          // two walls: order of the grid for the kernel's smooth part (default p)
-  bool pair_cutoff = true;      // spectral smooth part: pairs of cells beyond its cutoff through the field alone
-  std::string wall_smooth =
-      "table";  // periodic box between two walls: "table" or "spectral" (Ewald-type split; resolved from "auto")
+  KernelEvaluation kernel = KernelEvaluation::fast;  // two walls
+  double kernel_tol = 1e-6;                          // two walls: accuracy of the tabulated kernel
+  std::string kernel_cache;                          // two walls: HDF5 file caching the table ("" = build every run)
+  int wall_order = 12;      // two walls: order of the grid for the kernel's smooth part (default p)
+  bool pair_cutoff = true;  // spectral smooth part: pairs of cells beyond its cutoff through the field alone
+  WallSmooth wall_smooth = WallSmooth::table;  // periodic box between two walls (the scene's "auto" resolved)
   int precondition_every = 20;   // semi-implicit: steps between rebuilds of the per-cell preconditioner (0: none)
   double volume_correction = 0;  // > 0: a cell whose |dV/V0| exceeds it is shifted back to V0 along its normal
-  /// "semi-implicit" or "ros2": linearly implicit steps (the linear solver, the preconditioner)
-  bool semi_implicit() const { return integrator == "semi-implicit" || integrator == "ros2"; }
+  /// semi-implicit or ros2: linearly implicit steps (the linear solver, the preconditioner)
+  bool semi_implicit() const { return integrator == Integrator::semi_implicit || integrator == Integrator::ros2; }
 };
 
 struct Output {
@@ -54,22 +57,22 @@ struct Output {
   int checkpoints_kept = 2;  // the newest N checkpoints are kept (0: all of them)
   bool surfaces = true;      // run.h5 + run.xmf
   double surfaces_every = 1.0;
-  std::string units = "reduced";  // or "physical": diagnostics.csv and run.h5 in um, s, Pa ([units] physical)
+  OutputUnits units = OutputUnits::reduced;  // physical: diagnostics.csv and run.h5 in um, s, Pa ([units] physical)
 };
 
 struct Units {
-  std::string system = "dimensionless";  // or "physical" (um, s, 1/s, mPa s, uN/m, J in the scene)
+  UnitSystem system = UnitSystem::dimensionless;  // physical: um, s, 1/s, mPa s, uN/m, J in the scene
   double radius_um = 0, viscosity_mPas = 0, shear_rate_per_s = 0;
 };
 
 struct Scene {
   std::string file;
   Units units;
-  std::string placement;       // how the cells were placed at random ("" = as given)
-  std::string walls = "none";  // "none", "one", "two"
-  double wall = 0.0;           // one wall: its position x (fluid at x > wall)
-  double gap = 0.0;            // two walls: W (walls at x = -W/2, +W/2)
-  std::string lateral = "unbounded";
+  std::string placement;  // how the cells were placed at random ("" = as given)
+  Walls walls = Walls::none;
+  double wall = 0.0;  // one wall: its position x (fluid at x > wall)
+  double gap = 0.0;   // two walls: W (walls at x = -W/2, +W/2)
+  Lateral lateral = Lateral::unbounded;
   double box_y = 0, box_z = 0;  // periodic box
   double shear_rate = 1.0;
   std::vector<CellConfig> cells;
