@@ -45,7 +45,7 @@ const CommandHelp helps[] = {
      "valid scene, 1 otherwise.\n"},
     {"pair",
      "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D]\n"
-     "                 [--ca CA] [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P]\n"
+     "                 [--ca CA] [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--load-upsample U]\n"
      "                 [--integrator rk4|heun|semi-implicit|ros2] [--dt DT] [--precondition-every N]\n"
      "                 [--gmres-rtol E] [--t-max T] [--rule fit|range|mean] [--accuracy A]\n"
      "                 [--fit-window L] [--window T] [--tol V] [--dx-rel X] [--wall-order Q]\n"
@@ -71,6 +71,9 @@ const CommandHelp helps[] = {
      "  --c C             Skalak's area dilation K_alpha/G_s (default 200, the paper's)\n"
      "  --bending KB      reduced bending modulus (default 0 for capsules, 2.4e-3 for RBCs)\n"
      "  --p P             spherical-harmonic order (default 6; rbc needs at least 6)\n"
+     "  --load-upsample U the membrane loads' grid of order U x P (default: the quadrature grids',\n"
+     "                    2P, or 3P for Skalak C > 10); 4 removes their aliasing (0.8 % of dZ at\n"
+     "                    t = 20 at P = 6) for 6 % more time (docs/validation.md)\n"
      "  --wall-order Q    order of the target grid for the wall kernel's smooth part, 2 ... P\n"
      "                    (default P; P - 2 takes two thirds of the time, docs/walls.md)\n"
      "  --integrator I    rk4 (default) or heun, fixed step; semi-implicit or ros2 for stiff\n"

@@ -43,7 +43,7 @@ const char* usage =
     "                           each cell's velocity, from some cells' loads only (CSV)\n"
     "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
     "                           quadrature, capsule, green, drag, wall-grid\n"
-    "  study SCENE --vary KEY=V1,V2,... --observe OBS[,...] [-o DIR] [--jobs N]\n"
+    "  study SCENE --vary KEY=V1,V2,... --observe OBS[,...] [--set KEY=V] [-o DIR] [--jobs N]\n"
     "                           convergence ladders of a scene: value, error, observed order, cost (CSV, figure)\n"
     "  compare --run DIR --hemocell OUTPUTDIR --walls Z0,Z1 --R R --shear-rate G | --csv FILE [-o DIR]\n"
     "                           an LBM result next to a bics run: differences (CSV, Markdown), figure\n"

@@ -1,5 +1,5 @@
 // bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA]
-//           [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q]
+//           [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--load-upsample U] [--wall-order Q]
 //           [--integrator rk4|heun|semi-implicit|ros2] [--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T]
 //           [--rule fit|range|mean] [--accuracy A] [--fit-window L] [--window T] [--tol V] [--dx-rel X]
 //           [--box Ly,Lz|none] [--wall-smooth table|spectral] [--volume-correction E] [--max-steps N]
@@ -50,7 +50,7 @@ namespace fs = std::filesystem;
 namespace {
 const char* pair_usage =
     "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
-    "[--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--wall-order Q] [--integrator "
+    "[--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--load-upsample U] [--wall-order Q] [--integrator "
     "rk4|heun|semi-implicit|ros2] "
     "[--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--rule fit|range|mean] [--accuracy A] "
     "[--fit-window L] "
@@ -113,6 +113,7 @@ int pair(const Args& args) {
   bool ca_given = false, rtol_given = false;
   double C = -1.0;                                    // Skalak's area dilation; < 0: the paper's 200
   int p = 6, wall_order = 0, precondition_every = 0;  // 0: p; 0: the scene's default
+  int load_upsample = -1;                             // -1: the scene's default (upsample)
   long max_steps = -1;             // --max-steps: stop after that many steps, with the gap's state saved
   double volume_correction = 0.0;  // --volume-correction: the scene's volume_correction (0: none)
   std::vector<double> box;
@@ -145,6 +146,8 @@ int pair(const Args& args) {
       bending = parse_value(a, value());
     else if (a == "--p")
       p = int(parse_value(a, value()));
+    else if (a == "--load-upsample")
+      load_upsample = int(parse_value(a, value()));
     else if (a == "--wall-order")
       wall_order = int(parse_value(a, value()));
     else if (a == "--integrator")
@@ -204,6 +207,10 @@ int pair(const Args& args) {
   if (law == "skalak" && C < 0) C = 200.0;  // the paper's C = kappa_alpha/kappa_s
   require(wall_order == 0 || (wall_order >= 2 && wall_order <= p),
           "--wall-order must lie in [2, p] (p = " + std::to_string(p) + "); leave it out for p");
+  require(load_upsample == -1 || (load_upsample >= 1 && load_upsample <= 8 && p * load_upsample <= 128),
+          "--load-upsample must lie in [1, 8] with P x U <= 128 (P = " + std::to_string(p) +
+              "); leave it out for "
+              "the quadrature grids' order");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
   if (bending < 0) bending = model == "rbc" ? kRbcBending : 0.0;
   for (double W : gaps)
@@ -271,6 +278,7 @@ int pair(const Args& args) {
     // GMRES: rigid spheres' velocity solve (1e-10 unless given), the semi-implicit stages (the scene's 1e-8)
     if (model == "rigid" || rtol_given) sc << "gmres_rtol = " << gmres_rtol << "\n";
     if (wall_order > 0) sc << "wall_order = " << wall_order << "\n";
+    if (load_upsample > 0) sc << "load_upsample = " << load_upsample << "\n";
     if (!box.empty()) sc << "wall_smooth = \"" << wall_smooth << "\"\n";
     if (precondition_every > 0) sc << "precondition_every = " << precondition_every << "\n";
     if (volume_correction > 0) sc << "volume_correction = " << volume_correction << "\n";

@@ -142,7 +142,7 @@ bics_case("cases:kill-resume" kill_resume.sh)
 # /usr/bin/python3, the interpreter scripts/setup.sh gives numpy (another python3 may come first on PATH)
 add_test(NAME "scripts:plot-pair-summary" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/plot_pair_summary.py ${PROJECT_SOURCE_DIR}/scripts/plot_pair.py)
 set_tests_properties("scripts:plot-pair-summary" PROPERTIES LABELS cli)
-foreach(c unbounded periodic default-box rigid skalak mean-rule volume-correction)
+foreach(c unbounded periodic default-box load-upsample rigid skalak mean-rule volume-correction)
   add_test(NAME "cases:pair-short-${c}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/pair_short.sh $<TARGET_FILE:bics>
            ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${c})
   set_tests_properties("cases:pair-short-${c}" PROPERTIES ENVIRONMENT "${BICS_TEST_ENV}" LABELS cli)

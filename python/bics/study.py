@@ -1,9 +1,11 @@
 """bics study: convergence ladders of a whole scene.
 
-    bics study SCENE --vary KEY=V1,V2,... [--vary KEY=...] --observe OBS[,OBS...] [-o DIR] [--jobs N]
+    bics study SCENE --vary KEY=V1,V2,... [--vary KEY=...] --observe OBS[,OBS...] [--set KEY=V ...]
+               [-o DIR] [--jobs N]
 
 Each --vary is a ladder of one scene key, the others as in SCENE, its values in order from coarse
-to fine (the last is the reference). KEY is a scene key as `bics check` names it: numerics.p,
+to fine (the last is the reference). Each --set KEY=V changes one key of SCENE for every run (the
+same ladder at another setting: --set numerics.load_upsample=4). KEY is a scene key as `bics check` names it: numerics.p,
 numerics.dt, numerics.upsample, numerics.wall_order, numerics.kernel_tol, domain.box ([12,27]),
 flow.shear_rate, cell.Ca (every cell), cell2.Ca (the second cell only), ...
 
@@ -228,6 +230,7 @@ def main(argv=None):
     ap.add_argument("scene")
     ap.add_argument("--vary", action="append", required=True, metavar="KEY=V1,V2,...")
     ap.add_argument("--observe", action="append", required=True, metavar="OBS[,OBS...]")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=V", help="a key of SCENE changed for every run")
     ap.add_argument("-o", "--out", default=None, help="the study's directory (default out/study-<scene>)")
     ap.add_argument("--jobs", type=int, default=1, help="runs at a time (default 1; at most the number of cores)")
     ap.add_argument("--ranks", type=int, default=1, help="MPI ranks per run (default 1)")
@@ -248,6 +251,17 @@ def study(a):
         base = Scene.load(a.scene)
     except FormatError as e:
         raise StudyError(str(e)) from None
+    for s in a.set:
+        if "=" not in s:
+            raise StudyError(f"--set {s}: give KEY=V as in numerics.load_upsample=4")
+        key, value = s.split("=", 1)
+        vals = parse_values(value)
+        if len(vals) != 1:
+            raise StudyError(f"--set {s}: one value (a ladder is --vary)")
+        try:
+            base = base.set(key.strip(), vals[0])
+        except FormatError as e:
+            raise StudyError(f"--set {e}") from None
     observables = [parse_observable(o) for group in a.observe for o in re.split(r",(?![^()]*\))", group)]
     ladders = []
     for v in a.vary:

@@ -125,3 +125,28 @@ def test_a_failed_run_is_reported_and_the_ladder_goes_on(bics_binary, scene, tmp
     # run again: the failure is reported from its file, nothing runs again
     r = study(bics_binary, str(scene), *args)
     assert r.returncode == 0 and "cell.Ca=0.002 failed" in r.stdout
+
+
+def test_set_changes_a_key_for_every_run(bics_binary, scene, tmp_path):
+    out = tmp_path / "s"
+    r = study(bics_binary, str(scene), "--set", "numerics.load_upsample=3", "--set", "numerics.t_end=0.2", "--vary",
+              "numerics.dt=0.04,0.02", "--observe", "cell1_D@t=0.2", "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    for d in ("numerics.dt=0.04", "numerics.dt=0.02"):
+        text = (out / d / "scene.toml").read_text()
+        assert "load_upsample = 3" in text and "t_end = 0.2" in text, text
+        assert "p = 4" in text  # the rest as in SCENE
+    rows = read_csv(out / "study.csv")
+    assert len(rows) == 2 and all(float(x["value"]) > 0 for x in rows)
+
+
+@pytest.mark.parametrize("setting,message", [
+    ("numerics.load_upsample", "give KEY=V"),
+    ("numerics.load_upsample=3,4", "one value (a ladder is --vary)"),
+    ("numerics.load_upsample=9", "does not pass bics check"),
+])
+def test_set_refused_before_any_run(bics_binary, scene, tmp_path, setting, message):
+    r = study(bics_binary, str(scene), "--set", setting, "--vary", "numerics.dt=0.04,0.02", "--observe", "cell1_D@end", "-o",
+              str(tmp_path / "s"))
+    assert r.returncode == 1 and message in r.stderr, r.stderr
+    assert not list((tmp_path).rglob("diagnostics.csv"))

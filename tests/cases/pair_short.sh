@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Short bics pair studies, one per CASE; every check fails the test by its exit status.
 #   pair_short.sh BICS MPIEXEC SOURCE_DIR CASE
-#   CASE: unbounded, periodic, default-box, rigid, skalak, mean-rule, volume-correction
+#   CASE: unbounded, periodic, default-box, load-upsample, rigid, skalak, mean-rule, volume-correction
 set -euo pipefail
 bics=$1
 case=$4
@@ -42,6 +42,18 @@ case "$case" in
     grep -Eq "W = 3 R: dZ0 = 3[.][0-9]+ R = 1[.]2[0-9]+ W [+]- 0[.][0-9]+ W, dX0 = [+]0[.]05[0-9]* R after 0[.]3 strain units" log ||
       fail "the summary line"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
+  load-upsample)
+    # the membrane loads on the grid of order 4p, written into the gap's scene; out of range refused
+    run --gaps 3 --p 4 --load-upsample 4 --t-max 0.3 --rule range --window 0.1
+    grep -q 'load_upsample = 4' out/scene-W3.00.toml || fail "the scene has load_upsample = 4"
+    in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W"
+    set +e
+    "$bics" pair -o refused --gaps 3 --load-upsample 9 > log 2>&1
+    rc=$?
+    set -e
+    [ $rc -eq 1 ] || fail "--load-upsample 9 exited with $rc, not 1"
+    grep -q "load-upsample must lie in \[1, 8\]" log || fail "the message names the option and its range"
+    [ ! -e refused ] || fail "a refused command wrote refused/" ;;
   mean-rule)
     run --gaps 3 --t-max 0.5 --window 0.2 --rule mean
     grep -q "means over the last 0.2" log || fail "the mean rule is named"
