@@ -209,8 +209,7 @@ int pair(const Args& args) {
           "--wall-order must lie in [2, p] (p = " + std::to_string(p) + "); leave it out for p");
   require(load_upsample == -1 || (load_upsample >= 1 && load_upsample <= 8 && p * load_upsample <= 128),
           "--load-upsample must lie in [1, 8] with P x U <= 128 (P = " + std::to_string(p) +
-              "); leave it out for "
-              "the quadrature grids' order");
+              "); leave it out for the quadrature grids' order");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
   if (bending < 0) bending = model == "rbc" ? kRbcBending : 0.0;
   for (double W : gaps)

@@ -37,6 +37,16 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return d[b.size()];
 }
 
+// "a", "b" or "c": an enumeration's names for a message
+template <class E>
+std::string quoted_names() {
+  const std::vector<std::string> n = names<E>();
+  std::string out;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + ("\"" + n[i] + "\"");
+  return out;
+}
+
 std::string fmt(double v) {
   std::ostringstream s;
   s.precision(6);
@@ -471,8 +481,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
                    line);
     CellConfig cc;
     cc.line = line;
-    if (!c.has("model")) c.fail("model", "each cell needs a model: \"capsule\", \"rbc\", \"drop\" or \"rigid\"");
-    cc.model = c.choice("model", Model::capsule);
+    if (!c.has("model")) c.fail("model", "each cell needs a model: " + quoted_names<Model>());
+    cc.model = c.choice("model", Model::capsule);  // present: the default is never taken
     const double nu_def = cc.model == Model::capsule ? 0.98 : cc.model == Model::rbc ? 0.64 : 1.0;
     if (cc.model == Model::rbc)
       cc.reduced_volume = c.number("reduced_volume", nu_def, 0.3, 0.74);
