@@ -11,6 +11,7 @@ add_executable(bics_tests
   surface/test_closest_point.cpp
   membrane/test_consistency.cpp
   membrane/test_analytic.cpp
+  membrane/test_aliasing.cpp
   kernels/test_blake.cpp
   kernels/test_two_wall.cpp
   kernels/test_screened.cpp
