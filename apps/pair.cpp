@@ -6,8 +6,8 @@
 //
 // The pair-interaction study between two walls. For each gap W two cells start on the mid-plane:
 // capsules (reduced volume 0.98, neo-Hookean or Skalak with area dilation C, capillary number CA in
-// G_s units, axis along the flow), RBCs (reduced volume 0.64, the same law with the reduced bending
-// modulus KB, lying flat: axis normal to the walls) or rigid spheres (the control: no migration, no
+// G_s units, reduced bending modulus KB, axis along the flow), RBCs (reduced volume 0.64, the same
+// membrane, lying flat: axis normal to the walls) or rigid spheres (the control: no migration, no
 // membrane); they start at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in the
 // paper's periodic box (18 x 36 R, 12 x 27 R for RBCs; dZ is the minimum image), another box, or a
 // laterally unbounded gap (--box none). They are advanced until the stationary distance is known:
@@ -75,8 +75,10 @@ std::vector<double> parse_list(const std::string& key, const std::string& v) {
 }
 double parse_value(const std::string& key, const std::string& v) { return parse_list(key, v).at(0); }
 
-// reduced bending modulus kappa_b/(G_s R^2) of an RBC: 2e-19 J, G_s = 5.3 uN/m, R = 4 um
-constexpr double kRbcBending = 2.4e-3;
+// reduced bending modulus kappa_b/(G_s R^2) of an RBC: 2e-19 J, G_s = 5.3 uN/m, R = 4 um; the
+// paper's capsules are its RBC membrane at another reduced volume. Without bending a capsule's
+// membrane buckles at the paper's Ca and its shape does not converge in p (docs/membrane.md).
+constexpr double kPaperBending = 2.4e-3;
 
 struct Point {
   double t, dX, dZ;
@@ -113,7 +115,7 @@ int pair(const Args& args) {
   bool ca_given = false, rtol_given = false;
   double C = -1.0;                                    // Skalak's area dilation; < 0: the paper's 200
   int p = 6, wall_order = 0, precondition_every = 0;  // 0: p; 0: the scene's default
-  int load_upsample = -1;                             // -1: the scene's default (upsample)
+  int load_upsample = -1;                             // -1: 4 for membranes, else the scene's default
   long max_steps = -1;             // --max-steps: stop after that many steps, with the gap's state saved
   double volume_correction = 0.0;  // --volume-correction: the scene's volume_correction (0: none)
   std::vector<double> box;
@@ -211,7 +213,10 @@ int pair(const Args& args) {
           "--load-upsample must lie in [1, 8] with P x U <= 128 (P = " + std::to_string(p) +
               "); leave it out for the quadrature grids' order");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
-  if (bending < 0) bending = model == "rbc" ? kRbcBending : 0.0;
+  if (bending < 0) bending = kPaperBending;
+  // the membrane loads on 4p: on the quadrature grids' 2p they alias, by 0.2 % of dZ at t = 20 at
+  // p = 6 with bending (0.8 % without), for 6 % of the time (docs/validation.md)
+  if (load_upsample < 0 && model != "rigid" && 4 * p <= 128) load_upsample = 4;
   for (double W : gaps)
     require(W >= 2.5 && W <= 100, "--gaps: each gap must lie in [2.5, 100] (R); a capsule spans 1.8R");
   require(dz0 > 0.5 && dz0 < 10, "--dz0 (the initial dZ in units of W) must lie in (0.5, 10)");

@@ -17,8 +17,8 @@ two-way coupling) is left out: where these zeros and bics pair's distances part,
 the receiver's deformability hold the pair.
 
 Emitters:
-  --single W1,W2,...   one capsule (the bics pair defaults: neo-Hookean, Ca = 0.15, nu = 0.98, p = 6,
-                       RK4 dt 0.02) alone at the centre of a gap W, run for 15 strain units to its
+  --single W1,W2,...   one capsule (neo-Hookean, Ca = 0.15, nu = 0.98, no bending, as in the pair
+                       distances of docs/validation.md; p = 6, RK4 dt 0.02) alone at the centre of a gap W, run for 15 strain units to its
                        steady tank-treading (DIR/one-W.toml, DIR/run-W; a finished run is reused)
   --states D1,D2,...   cell 1 of a saved pair state (a bics pair output directory such as
                        data/states/pair-8: its scene-W*.toml and state-W*.h5; cell 2 left out),

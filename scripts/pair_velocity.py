@@ -73,6 +73,8 @@ def main():
     ap.add_argument("--bics", default="build/release/bics", help="the bics executable")
     ap.add_argument("--ca", default=None, help="capillary number (bics pair --ca)")
     ap.add_argument("--p", default=None, help="spherical-harmonic order (bics pair --p)")
+    ap.add_argument("--bending", default=None, help="reduced bending modulus (bics pair --bending; its default 2.4e-3)")
+    ap.add_argument("--load-upsample", default=None, help="the membrane loads' grid (bics pair --load-upsample; its default 4)")
     a = ap.parse_args()
     if a.combine:
         return combine(a.combine.split(","), a.out)
@@ -99,6 +101,10 @@ def main():
                 cmd += ["--ca", a.ca]
             if a.p:
                 cmd += ["--p", a.p]
+            if a.bending is not None:
+                cmd += ["--bending", a.bending]
+            if a.load_upsample is not None:
+                cmd += ["--load-upsample", a.load_upsample]
             if os.path.exists(os.path.join(run, "pair.csv")):
                 os.remove(os.path.join(run, "pair.csv"))
             print(" ".join(cmd), flush=True)

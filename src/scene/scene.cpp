@@ -610,6 +610,21 @@ Scene parse_scene(const std::string& text, const std::string& name) {
                  "use \"rk4\" or \"adaptive\" for cell " +
                      std::to_string(c.line));
   place_randomly(root, name, s);
+  // A membrane without bending stiffness buckles where its tensions turn compressive, as a
+  // capsule's do at low Ca in shear (Lac et al. 2004): nothing then sets the wrinkles' wavelength,
+  // and the shape does not converge in p (docs/membrane.md, "Bending and convergence").
+  std::string unbent;
+  int n_unbent = 0;
+  for (std::size_t i = 0; i < s.cells.size(); ++i)
+    if (s.cells[i].elastic() && s.cells[i].bending == 0.0 && ++n_unbent <= 3)
+      unbent += (unbent.empty() ? "" : ", ") + std::to_string(i + 1);
+  if (n_unbent > 3) unbent += " and " + std::to_string(n_unbent - 3) + " more";
+  if (n_unbent > 0)
+    s.notes.push_back((n_unbent == 1 ? "cell " : "cells ") + unbent +
+                      ": no bending stiffness; where a membrane's tensions turn compressive it buckles, with "
+                      "no wavelength set, and its shape does not converge in p (a capsule at Ca = 0.15 in shear: "
+                      "D differs by 1 % between p = 10 and 12 after 12 strain units, with bending = 2.4e-3 "
+                      "by less than 1e-6); set bending (the paper's membrane: 2.4e-3, docs/membrane.md)");
   validate_geometry(s);
   if (s.lateral == Lateral::periodic) {
     if (s.walls != Walls::two)

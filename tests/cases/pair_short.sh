@@ -32,6 +32,8 @@ case "$case" in
     run --gaps 3 --p 4 --t-max 0.3 --rule range --window 0.1
     grep -q 'box = \[18, 36\]' out/scene-W3.00.toml || fail "the default box is 18 x 36"
     grep -q 'wall_smooth = "spectral"' out/scene-W3.00.toml || fail "the default box uses the spectral smooth part"
+    grep -q 'bending = 0.0024' out/scene-W3.00.toml || fail "capsules have the paper's bending modulus by default"
+    grep -q 'load_upsample = 4' out/scene-W3.00.toml || fail "the membrane loads on 4p by default"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   rigid)
     run --model rigid --p 4 --gaps 3 --integrator heun --dt 0.1 --t-max 0.3 --rule range --window 0.1
@@ -43,9 +45,9 @@ case "$case" in
       fail "the summary line"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W" ;;
   load-upsample)
-    # the membrane loads on the grid of order 4p, written into the gap's scene; out of range refused
-    run --gaps 3 --p 4 --load-upsample 4 --t-max 0.3 --rule range --window 0.1
-    grep -q 'load_upsample = 4' out/scene-W3.00.toml || fail "the scene has load_upsample = 4"
+    # the membrane loads on the grid of order 3p, written into the gap's scene; out of range refused
+    run --gaps 3 --p 4 --load-upsample 3 --t-max 0.3 --rule range --window 0.1
+    grep -q 'load_upsample = 3' out/scene-W3.00.toml || fail "the scene has load_upsample = 3"
     in_range "$(row | cut -d, -f3)" 1.2 1.3 "dZ0/W"
     set +e
     "$bics" pair -o refused --gaps 3 --load-upsample 9 > log 2>&1

@@ -298,7 +298,8 @@ TEST_CASE("Scene: random placement in a periodic box fills the box, minimum-imag
 }
 
 TEST_CASE("Scene: Skalak membranes with C > 10 default to upsample 3, and upsample 2 for them is noted", "[scene]") {
-  const std::string skalak = "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nCa = 0.15\n";
+  const std::string skalak =
+      "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nCa = 0.15\nbending = 0.0024\n";
   CHECK(parse("[numerics]\np = 8\n" + skalak + "C = 200.0\n").numerics.upsample == 3);
   CHECK(parse("[numerics]\np = 8\n" + skalak + "C = 10.0\n").numerics.upsample == 2);
   CHECK(parse(capsule).numerics.upsample == 2);
@@ -308,6 +309,19 @@ TEST_CASE("Scene: Skalak membranes with C > 10 default to upsample 3, and upsamp
   CHECK_THAT(scene::describe(parse("[numerics]\np = 8\n" + skalak + "C = 200.0\n")), !Contains("note:"));
   CHECK_THROWS_WITH(parse("[numerics]\np = 48\n" + skalak + "C = 200.0\n"),
                     Contains("needs upsample 3, and p x 3 exceeds 128"));
+}
+
+TEST_CASE("Scene: membranes without bending are noted, by cell", "[scene]") {
+  const std::string bent = "[[cell]]\nmodel = \"capsule\"\nlaw = \"neo-hookean\"\nCa = 0.15\nbending = 0.0024\n";
+  const std::string flat =
+      "[[cell]]\nmodel = \"capsule\"\nlaw = \"neo-hookean\"\nCa = 0.15\ncenter = [0.0, 0.0, 3.0]\n";
+  CHECK_THAT(scene::describe(parse(bent)), !Contains("note:"));
+  CHECK_THAT(scene::describe(parse(flat)), Contains("note: cell 1: no bending stiffness") &&
+                                               Contains("does not converge in p") && Contains("set bending"));
+  CHECK_THAT(scene::describe(parse(bent + flat)), Contains("note: cell 2: no bending stiffness"));
+  // drops and rigid particles have no membrane to buckle
+  CHECK_THAT(scene::describe(parse("[[cell]]\nmodel = \"drop\"\nCa = 0.1\n")), !Contains("note:"));
+  CHECK_THAT(scene::describe(parse("[[cell]]\nmodel = \"rigid\"\n")), !Contains("note:"));
 }
 
 TEST_CASE("Scene: the membrane loads' grid follows upsample unless load_upsample is given", "[scene]") {
@@ -331,7 +345,7 @@ TEST_CASE("Scene: the membrane loads' grid follows upsample unless load_upsample
                     Contains("p x load_upsample = 160 exceeds 128"));
   // with the loads on 3p a stiff Skalak membrane is not noted, at 2 it is, by the key that set it
   const std::string skalak =
-      "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nCa = 0.15\nC = 200.0\n";
+      "[[cell]]\nmodel = \"rbc\"\nreduced_volume = 0.64\nlaw = \"skalak\"\nCa = 0.15\nC = 200.0\nbending = 0.0024\n";
   CHECK_THAT(scene::describe(parse("[numerics]\np = 8\nupsample = 2\nload_upsample = 3\n" + skalak)),
              !Contains("note:"));
 }

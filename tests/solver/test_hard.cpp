@@ -208,3 +208,23 @@ TEST_CASE(
   CHECK(dv3 < 1e-4);
   CHECK((d2 > 0.1 || failed.find("went unstable") != std::string::npos));
 }
+
+TEST_CASE("A capsule at the paper's Ca with bending converges in p through its swinging", "[solver][hard]") {
+  // The paper's capsule (reduced volume 0.98, Ca = 0.15 in G_s units, neo-Hookean here) in
+  // unbounded shear swings, D between 0.11 and 0.36. Without bending its membrane buckles where
+  // its tensions turn compressive, and D at t = 12 comes out 0.3178, 0.3159, 0.3089, 0.3058 at
+  // p = 6, 8, 10, 12; with the reduced bending modulus 2.4e-3 it is 0.326472, 0.326358, 0.326281
+  // and 0.326281 (docs/membrane.md, "Bending and convergence").
+  auto D_at_12 = [](int p) {
+    return run("[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = 0.15\n"
+               "bending = 2.4e-3\n[numerics]\np = " +
+                   std::to_string(p) + "\nload_upsample = 4\nintegrator = \"rk4\"\ndt = 0.02\n",
+               12.0)
+        .D_last;
+  };
+  const double D6 = D_at_12(6), D8 = D_at_12(8), D10 = D_at_12(10);
+  INFO("D at t = 12: " << D6 << ", " << D8 << ", " << D10 << " at p = 6, 8, 10");
+  CHECK(std::abs(D10 - 0.3263) < 1e-3);  // and without bending 0.3089
+  CHECK(std::abs(D8 - D10) < 2e-4);      // measured 7.7e-5; without bending 7.0e-3
+  CHECK(std::abs(D6 - D10) < 5e-4);      // measured 1.9e-4; without bending 8.9e-3
+}
