@@ -11,8 +11,9 @@
 // membrane); they start at (-dX, 0, -dZ/2) and (dX, 0, dZ/2) with dZ = F W and dX = D, in the
 // paper's periodic box (18 x 36 R, 12 x 27 R for RBCs; dZ is the minimum image), another box, or a
 // laterally unbounded gap (--box none). They are advanced until the stationary distance is known:
-// by default (--rule fit) until the limit of dZ(t), fitted every strain unit
-// (diagnostics::LimitEstimator), has an error bar within A of itself; with --rule range until dZ
+// by default (--rule fit) until the limit of dZ(t) from its first maximum on (the pair overshoots
+// its distance), fitted every strain unit (diagnostics::LimitEstimator), has an error bar within A
+// of itself; with --rule range until dZ
 // and dX each vary by less than TOL x WINDOW over the last WINDOW strain units (TOL in R per strain
 // unit), dX also by less than X |dX| (or 1 % of TOL x WINDOW; X = 0 drops this condition); with
 // --rule mean until the means over the last two windows differ by less than that (a pair in a limit
@@ -386,8 +387,10 @@ int pair(const Args& args) {
     };
     std::vector<Point> orbit;
     // --rule fit: the limit of dZ estimated every strain unit (a window whose dZ stays within a
-    // quarter of the accuracy is its own limit)
-    diagnostics::LimitEstimator estimator(fit_window, 0.25 * accuracy * dz0 * W);
+    // quarter of the accuracy is its own limit), from dZ's first maximum on: a pair started below
+    // its distance overshoots it, and at the turning point dZ looks as if at rest (at W = 3.5 and
+    // 5 the fits called 2.04 W and 2.46 W there)
+    diagnostics::LimitEstimator estimator(fit_window, 0.25 * accuracy * dz0 * W, true);
     diagnostics::LimitEstimate estimate;
     // fed t and dZ as orbit-W<W>.csv holds them (10 digits), so that a continued gap, which reads its
     // orbit back, makes the same estimates as an uninterrupted one
@@ -528,6 +531,8 @@ int pair(const Args& args) {
         if (rule == "fit" && estimate.valid)
           std::snprintf(limit, sizeof limit, "  limit %.4f +- %.4f W (%.2f %%, asked %.2g %%)", estimate.value / W,
                         estimate.error / W, 100 * estimate.error / std::abs(estimate.value), 100 * accuracy);
+        else if (rule == "fit" && std::isnan(estimator.first_maximum()))
+          std::snprintf(limit, sizeof limit, "  (the fit waits for dZ's first maximum)");
         std::fprintf(stderr,
                      "W = %g R: t = %.10g  dZ = %.4f (%.4f W)  dX = %.4f  dZ rate %+.2e R per unit%s  elapsed %.0f s  "
                      "left ~%.0f s at most\n",
@@ -569,6 +574,9 @@ int pair(const Args& args) {
           "%.1e%s\n",
           W, f.dZ, f.dZ / W, bar, f.dX, f.t, stationary ? "stationary" : "NOT stationary", wall, means, worst_volume,
           corrected);
+      if (rule == "fit" && !stationary && std::isnan(estimator.first_maximum()))
+        std::printf("W = %g R: dZ has not passed its first maximum, from which the fit rule starts: raise --t-max\n",
+                    W);
     }
   }
   return 0;

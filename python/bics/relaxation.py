@@ -5,7 +5,8 @@ checks that both give the same estimates on a saved capsule-pair orbit): y(t) = 
 fitted by variable projection on a geometric grid of 200 values of tau, refined by golden-section
 search; an estimate at time t is the mean of the limits of fits over the last L, 1.5 L and 2 L
 time units, with the error bar the larger of their spread and the change since the estimate
-made L/2 earlier (the latest one made by then, at most L earlier).
+made L/2 earlier (the latest one made by then, at most L earlier); optionally from the series'
+first maximum on (a series that overshoots its limit looks at its turning point as if at rest).
 """
 import math
 
@@ -52,22 +53,58 @@ def fit_relaxation(t, y, tau_min, tau_max):
     return z, amp, tau, resolved
 
 
-def limit_estimates(t, y, window, flat=0.0, every=1.0):
+def first_maximum(t, y, window, flat):
+    """The index of the series' first maximum: of its running mean over [t_k - L/4, t_k + L/4]
+    (where the data cover it), confirmed once that mean has fallen more than flat below it; None
+    before then."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    h = 0.25 * window
+    eps = 1e-9 * np.maximum(1.0, np.abs(t))
+    covered = t + h <= t[-1] + eps
+    lo = np.searchsorted(t, t - h - eps, side="left")
+    hi = np.searchsorted(t, t + h + eps, side="right")
+    c = np.concatenate(([0.0], np.cumsum(y)))
+    means = (c[hi] - c[lo]) / (hi - lo)
+    best, i_best = -math.inf, 0
+    for k in range(len(t)):
+        if not covered[k]:
+            return None
+        s = float(means[k])
+        if s > best:
+            best, i_best = s, k
+        elif s < best - flat:
+            return i_best
+    return None
+
+
+def limit_estimates(t, y, window, flat=0.0, every=1.0, from_first_maximum=False):
     """The estimates (t, value, error) an estimator updated every `every` time units makes along
-    the series; error is None while an estimate has no error bar yet."""
+    the series; error is None while an estimate has no error bar yet. With from_first_maximum
+    only the data from the series' first maximum on count, once it is confirmed, or all of it once
+    the series has stayed within flat over 2 L (as bics pair does: its pairs overshoot their
+    distance)."""
     t, y = np.asarray(t, float), np.asarray(y, float)
     L = window
     out, history = [], []
+    i_max = None if from_first_maximum else 0
     for k, tk in enumerate(t):
         if abs(tk / every - round(tk / every)) > 1e-6:
             continue
         eps = 1e-9 * max(1.0, abs(tk))
-        if tk - t[0] < 2.5 * L - eps:
+        if i_max is None:
+            i_max = first_maximum(t[:k + 1], y[:k + 1], L, flat)
+            if i_max is None and flat > 0 and tk - t[0] >= 2.0 * L - eps:
+                w = y[(t >= tk - 2.0 * L - eps) & (t <= tk)]
+                if w.max() - w.min() <= flat:  # at rest over the longest fit window
+                    i_max = 0
+            if i_max is None:
+                continue
+        if tk - t[i_max] < 2.5 * L - eps:
             continue
         zs = []
         windows = []
         for f in (1.0, 1.5, 2.0):
-            m = (t >= tk - f * L - eps) & (t <= tk)
+            m = (t >= tk - f * L - eps) & (t <= tk) & (np.arange(len(t)) >= i_max)
             windows.append((f, t[m], y[m]))
         if any(len(tt) < 8 for _, tt, _ in windows):
             continue
@@ -97,7 +134,7 @@ def limit_estimates(t, y, window, flat=0.0, every=1.0):
     return out
 
 
-def limit(t, y, window, flat=0.0):
+def limit(t, y, window, flat=0.0, from_first_maximum=False):
     """The last estimate with an error bar: (t, value, error), or None."""
-    valid = [e for e in limit_estimates(t, y, window, flat) if e[2] is not None]
+    valid = [e for e in limit_estimates(t, y, window, flat, from_first_maximum=from_first_maximum) if e[2] is not None]
     return valid[-1] if valid else None

@@ -16,7 +16,8 @@ OBS is a diagnostics.csv column with a rule:
     COL@end          the value at the end of the run
     COL@limit(L)     the limit the column relaxes to, fitted as bics pair --rule fit does with
                      windows L, 1.5 L, 2 L (the run must cover 3 L; the fit's error bar is printed)
-    pair.dz0         a pair's stationary distance: dZ@limit(20)
+    pair.dz0         a pair's stationary distance: dZ@limit(20) from dZ's first maximum on, as bics
+                     pair's fit rule (a pair started below its distance overshoots it)
 
 For each run it reports the value, its difference from the ladder's last run, the observed order
 between successive differences (with the parameter as the step size h, or 1/p for orders), a
@@ -91,6 +92,8 @@ ALIASES = {"pair.dz0": "dZ@limit(20)"}
 
 
 def parse_observable(text):
+    if text.strip() == "pair.dz0":  # as bics pair's fit rule: from the first maximum of dZ on
+        return "dZ", "limit", (20.0, True)
     m = OBS.match(ALIASES.get(text.strip(), text.strip()))
     if not m:
         raise StudyError(f"--observe {text}: not COL@t=T, COL@mean(A,B), COL@slope(A,B), COL@limit(L), COL@end "
@@ -153,11 +156,13 @@ def observe(cols, obs, where):
     if rule == "limit":
         # a window whose values stay within 0.25 % counts as its own limit, as in bics pair at
         # its default accuracy
-        got = relaxation.limit(t, v, args[0], flat=0.0025 * abs(float(v[-1])))
+        from_max = len(args) > 1 and args[1]
+        got = relaxation.limit(t, v, args[0], flat=0.0025 * abs(float(v[-1])), from_first_maximum=from_max)
         if got is None:
+            turned = " from its first maximum on" if from_max else ""
             raise StudyError(f"{where}: no limit of {col} with an error bar (the run must cover 3 x {args[0]:g} time "
-                             f"units, to t = {t[-1]:g} now, and {col} must relax: the fits saw no decay); run longer "
-                             "or use another observable")
+                             f"units{turned}, to t = {t[-1]:g} now, and {col} must relax: the fits saw no decay); "
+                             "run longer or use another observable")
         print(f"bics study: {where}: {col}@limit({args[0]:g}) = {got[1]:.8g} +- {got[2]:.2g} (at t = {got[0]:g})",
               file=sys.stderr)
         return float(got[1])

@@ -35,6 +35,23 @@ def test_same_estimates_as_bics_pair_on_the_saved_orbit(source_dir):
         assert abs(e[1] - value) < 1e-5 and abs(e[2] - error) < 1e-6
 
 
+def test_from_the_first_maximum_as_bics_pair(source_dir):
+    # the same orbit from dZ's first maximum on (t = 36.8): the C++ values of
+    # tests/diagnostics/test_relaxation.cpp; and the W = 3.5 rise to its first maximum, where the
+    # plain estimate stops on the turning point, gets no estimate
+    o = read_columns(os.path.join(source_dir, "data", "states", "pair-approach-3", "orbit-W3.00.csv"))
+    est = [e for e in limit_estimates(o["t"], o["dZ"] / 3.0, 20.0, from_first_maximum=True) if e[2] is not None]
+    e = next(e for e in est if e[2] <= 0.02 * abs(e[1]))
+    assert e[0] == 97 and abs(e[1] - 1.87066) < 1e-5 and abs(e[2] - 0.0282475) < 1e-6
+    e = next(e for e in est if e[2] <= 0.01 * abs(e[1]))
+    assert e[0] == 106 and abs(e[1] - 1.87457) < 1e-5
+    r = read_columns(os.path.join(source_dir, "tests", "data", "pair-approach-3.5", "orbit-W3.50.csv"))
+    flat = 0.25 * 0.01 * 1.2 * 3.5
+    plain = limit(r["t"], r["dZ"], 20.0, flat)
+    assert plain is not None and abs(plain[1] / 3.5 - 2.0445) < 1e-4 and plain[2] < 0.01 * plain[1]
+    assert limit(r["t"], r["dZ"], 20.0, flat, from_first_maximum=True) is None
+
+
 def test_limit_of_a_flat_series():
     t = 0.1 * np.arange(201)
     got = limit(t, 3.0 + 2e-4 * np.sin(0.7 * np.arange(201)), 5.0, flat=1e-3)

@@ -104,11 +104,17 @@ def test_limit_observable_on_a_manufactured_relaxation():
     t = 0.1 * np.arange(1001)
     cols = {"t": t, "dZ": 5.6 + 0.4 * np.exp(-t / 30.0) + 0.002 * np.sin(2 * np.pi * t / 7.0)}
     obs = parse_observable("pair.dz0")
-    assert obs == ("dZ", "limit", (20.0,))
+    assert obs == ("dZ", "limit", (20.0, True))  # from dZ's first maximum on, as bics pair
+    assert parse_observable("dZ@limit(20)") == ("dZ", "limit", (20.0,))
     assert abs(observe(cols, obs, "case") - 5.6) < 0.01
     short = {"t": t[:500], "dZ": cols["dZ"][:500]}
-    with pytest.raises(StudyError, match="must cover 3 x 20 time units"):
+    with pytest.raises(StudyError, match="must cover 3 x 20 time units from its first maximum on"):
         observe(short, obs, "case")
+    # a column that rises to its limit has no first maximum: pair.dz0 refuses it, dZ@limit fits it
+    rising = {"t": t, "dZ": 5.6 - 0.4 * np.exp(-t / 30.0)}
+    with pytest.raises(StudyError, match="from its first maximum on"):
+        observe(rising, obs, "case")
+    assert abs(observe(rising, parse_observable("dZ@limit(20)"), "case") - 5.6) < 0.01
 
 
 def test_a_failed_run_is_reported_and_the_ladder_goes_on(bics_binary, scene, tmp_path):

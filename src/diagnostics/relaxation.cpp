@@ -60,8 +60,31 @@ RelaxationFit fit_relaxation(const std::vector<double>& t, const std::vector<dou
   return f;
 }
 
-LimitEstimator::LimitEstimator(double window, double flat) : window_(window), flat_(flat) {
+LimitEstimator::LimitEstimator(double window, double flat, bool from_first_maximum)
+    : window_(window), flat_(flat), from_max_(from_first_maximum), t_max_(from_first_maximum ? NAN : 0.0) {
   require(window > 0.0, "LimitEstimator: the window must be positive");
+}
+
+// the running mean over [t_k - L/4, t_k + L/4] at every t_k whose window the data cover; the
+// first maximum it passes by more than flat
+void LimitEstimator::find_first_maximum() {
+  const double h = 0.25 * window_;
+  double best = -INFINITY;
+  std::size_t i_best = 0, lo = 0, hi = 0;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < t_.size(); ++k) {
+    const double eps = 1e-9 * std::max(1.0, std::abs(t_[k]));
+    if (t_[k] + h > t_.back() + eps) return;
+    while (hi < t_.size() && t_[hi] <= t_[k] + h + eps) sum += y_[hi++];
+    while (t_[lo] < t_[k] - h - eps) sum -= y_[lo++];
+    const double s = sum / double(hi - lo);
+    if (s > best) {
+      best = s, i_best = k;
+    } else if (s < best - flat_) {
+      t_max_ = t_[i_best], i_max_ = i_best;
+      return;
+    }
+  }
 }
 
 void LimitEstimator::add(double t, double y) {
@@ -75,7 +98,15 @@ LimitEstimate LimitEstimator::update() {
   e.t = t_.back();
   const double L = window_;
   const double eps = 1e-9 * std::max(1.0, std::abs(e.t));
-  if (e.t - t_.front() < 2.5 * L - eps) return e;
+  if (std::isnan(t_max_)) find_first_maximum();
+  if (std::isnan(t_max_) && flat_ > 0.0 && e.t - t_.front() >= 2.0 * L - eps) {
+    // at rest over the longest fit window, whatever came before: its fits are its mean
+    const auto first = std::lower_bound(t_.begin(), t_.end(), e.t - 2.0 * L - eps);
+    const auto [lo, hi] = std::minmax_element(y_.begin() + (first - t_.begin()), y_.end());
+    if (*hi - *lo <= flat_) t_max_ = t_.front(), i_max_ = 0;
+  }
+  if (std::isnan(t_max_)) return e;
+  if (e.t - t_[i_max_] < 2.5 * L - eps) return e;
   double lo = INFINITY, hi = -INFINITY, sum = 0.0;
   for (double f : {1.0, 1.5, 2.0}) {
     const auto first = std::lower_bound(t_.begin(), t_.end(), e.t - f * L - eps);

@@ -93,16 +93,29 @@ TEST_CASE("LimitEstimator on a capsule pair's orbit (W = 3 R, data/states/pair-a
   REQUIRE(in);
   std::string line;
   std::getline(in, line);
-  LimitEstimator est(20.0);
-  double t_within = -1.0;  // when dZ itself is within 1 % of the reference
+  LimitEstimator est(20.0), turned(20.0, 0.0, true);  // turned: from dZ's first maximum on, as bics pair
+  double t_within = -1.0;                             // when dZ itself is within 1 % of the reference
   const double W = 3.0, ref = 1.867;
   for (int k = 0; std::getline(in, line); ++k) {
     double t, dx, dz;
     REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &dx, &dz) == 3);
-    est.add(t, dz / W);
+    est.add(t, dz / W), turned.add(t, dz / W);
     if (t_within < 0 && std::abs(dz / W - ref) <= 0.01 * ref && t > 60) t_within = t;
-    if (k % 10 == 0) est.update();
+    if (k % 10 == 0) est.update(), turned.update();
   }
+  // from the first maximum (t = 36.8) the same stops at 1 % and 0.5 %, at 2 % one unit later
+  // (python/tests/test_relaxation.py checks these values against bics.relaxation)
+  CHECK(turned.first_maximum() == Approx(36.8));
+  for (double accuracy : {0.02, 0.01, 0.005}) {
+    const LimitEstimate a = first_within(est, accuracy), b = first_within(turned, accuracy);
+    INFO("accuracy " << accuracy << ": from the maximum t = " << b.t << ", " << b.value << " +- " << b.error);
+    REQUIRE(b.valid);
+    if (accuracy < 0.02) CHECK((b.t == a.t && b.value == a.value && b.error == a.error));
+  }
+  const LimitEstimate b2 = first_within(turned, 0.02);
+  CHECK(b2.t == 97.0);
+  CHECK(b2.value == Approx(1.87066).margin(1e-5));
+  CHECK(b2.error == Approx(0.0282475).margin(1e-6));
   REQUIRE(t_within == Approx(115.0).margin(1.0));
   for (double accuracy : {0.02, 0.01, 0.005}) {
     const LimitEstimate stop = first_within(est, accuracy);
@@ -111,4 +124,72 @@ TEST_CASE("LimitEstimator on a capsule pair's orbit (W = 3 R, data/states/pair-a
     CHECK(std::abs(stop.value - ref) <= stop.error + 0.001);  // the reference known to 0.001 W
     if (accuracy >= 0.01) CHECK(stop.t < t_within);
   }
+}
+
+TEST_CASE("LimitEstimator from the first maximum: an overshoot's limit, and no maximum no estimate", "[diagnostics]") {
+  // from below, over its limit Z = 5.5 to a maximum of 5.69 at t = 29.4, then back from above:
+  // Z + a e^(-t/40) - b e^(-t/8)
+  const double Z = 5.5;
+  auto y = [&](double t) { return Z + 0.5 * std::exp(-t / 40.0) - 1.9 * std::exp(-t / 8.0); };
+  auto first_stop = [&](LimitEstimator& est, double accuracy) {
+    for (int i = 0; i <= 3000; ++i) {
+      est.add(0.1 * i, y(0.1 * i));
+      if (i % 10 == 0) {
+        const LimitEstimate e = est.update();
+        if (e.valid && e.error <= accuracy * std::abs(e.value)) return e;
+      }
+    }
+    return LimitEstimate{};
+  };
+  const double flat = 0.25 * 0.01 * 4.0;  // as bics pair: a quarter of the accuracy of the start
+  LimitEstimator turned(20.0, flat, true);
+  const LimitEstimate s = first_stop(turned, 0.01);
+  INFO("from the maximum: t = " << s.t << ", " << s.value << " +- " << s.error << " (maximum at "
+                                << turned.first_maximum() << ")");
+  REQUIRE(s.valid);
+  // the running mean's maximum, over +-5 strain units, lies after the skewed peak's
+  CHECK(turned.first_maximum() == Approx(29.4).margin(1.0));
+  CHECK(s.t >= turned.first_maximum() + 50.0 - 1e-9);  // 2.5 windows of data after the maximum
+  CHECK(std::abs(s.value - Z) <= s.error);
+  // a series that rises to its limit without a maximum is estimated only once at rest (within
+  // flat over 2 L): at t = 100 it still rises by 0.14 over 40 units, at t = 200 by 0.005
+  LimitEstimator rising(20.0, flat, true);
+  for (int i = 0; i <= 1000; ++i) rising.add(0.1 * i, Z - 1.4 * std::exp(-0.1 * i / 30.0));
+  CHECK_FALSE(rising.update().fitted);
+  CHECK(std::isnan(rising.first_maximum()));
+  for (int i = 1001; i <= 2000; ++i) rising.add(0.1 * i, Z - 1.4 * std::exp(-0.1 * i / 30.0));
+  CHECK(rising.update().fitted);
+  CHECK(rising.first_maximum() == 0.0);
+  // one that falls from the start has its maximum there
+  LimitEstimator falling(20.0, flat, true);
+  for (int i = 0; i <= 1000; ++i) {
+    falling.add(0.1 * i, Z + 0.4 * std::exp(-0.1 * i / 30.0));
+    if (i % 10 == 0) falling.update();
+  }
+  CHECK(falling.first_maximum() == Approx(0.0).margin(1e-12));
+  CHECK(falling.history().back().valid);
+}
+
+TEST_CASE("LimitEstimator from the first maximum on a pair's rise at W = 3.5 (tests/data/pair-approach-3.5)",
+          "[diagnostics]") {
+  // bics pair's default pair at W = 3.5 to t = 60, where dZ reaches its first maximum near 2.04 W
+  // on the way to its distance: the estimator without the first maximum called 2.0445 +- 0.0140 W
+  // there; from the first maximum on it makes no estimate yet
+  std::ifstream in(std::string(BICS_SOURCE_DIR) + "/tests/data/pair-approach-3.5/orbit-W3.50.csv");
+  REQUIRE(in);
+  std::string line;
+  std::getline(in, line);
+  const double W = 3.5, flat = 0.25 * 0.01 * 1.2 * W;
+  LimitEstimator plain(20.0, flat), turned(20.0, flat, true);
+  for (int k = 0; std::getline(in, line); ++k) {
+    double t, dx, dz;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &dx, &dz) == 3);
+    plain.add(t, dz), turned.add(t, dz);
+    if (k % 10 == 0) plain.update(), turned.update();
+  }
+  const LimitEstimate p = first_within(plain, 0.01);
+  REQUIRE(p.valid);
+  CHECK(p.value / W == Approx(2.0445).margin(1e-4));
+  CHECK_FALSE(first_within(turned, 0.01).valid);
+  CHECK(std::isnan(turned.first_maximum()));
 }

@@ -31,17 +31,31 @@ struct LimitEstimate {
 /// answer). A window whose values stay within `flat` of each other counts as resolved with its
 /// mean as the limit (no decay to fit). No estimate before 2 L + L/2 time units of data, or while
 /// one of the fits is not resolved.
+///
+/// A series that overshoots its limit looks, at its turning point, like one that has come to
+/// rest there. With `from_first_maximum` the estimator uses only the data from the series' first
+/// maximum on: the maximum of its running mean over L/2 (centred), confirmed once that mean has
+/// fallen more than `flat` below it, or once the series has stayed within `flat` over the
+/// longest fit window (2 L: at rest there); no estimate before then. A series that falls from the
+/// start has its maximum at the start; one that rises to its limit without overshooting is
+/// estimated only once at rest (bics pair: its pairs start below their distance and overshoot it).
 class LimitEstimator {
  public:
-  explicit LimitEstimator(double window, double flat = 0.0);
+  explicit LimitEstimator(double window, double flat = 0.0, bool from_first_maximum = false);
   void add(double t, double y);
   /// the estimate at the latest time added (kept, so that later estimates can see its change)
   LimitEstimate update();
   const std::vector<LimitEstimate>& history() const { return history_; }
   double window() const { return window_; }
+  /// the time of the first maximum, once confirmed (from_first_maximum); NaN before
+  double first_maximum() const { return t_max_; }
 
  private:
+  void find_first_maximum();
   double window_, flat_;
+  bool from_max_;
+  double t_max_;
+  std::size_t i_max_ = 0;  // the data from the first maximum on
   std::vector<double> t_, y_;
   std::vector<LimitEstimate> history_;
 };
