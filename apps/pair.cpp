@@ -352,9 +352,16 @@ int pair(const Args& args) {
   MPI_Barrier(comm);
   auto write_table = [&]() {
     if (rank != 0) return;
-    std::ofstream o(table, std::ios::trunc);
-    o << "W_over_R,dZ0_over_R,dZ0_over_W,dX0_over_R,sign_dX0,strain_units,wall_seconds,stationary,dZ0_error_over_R\n";
-    for (const auto& l : done) o << l << "\n";
+    // written whole to a temporary file and renamed over the table: never half a table
+    const fs::path tmp = table.string() + ".tmp";
+    {
+      std::ofstream o(tmp, std::ios::trunc);
+      o << "W_over_R,dZ0_over_R,dZ0_over_W,dX0_over_R,sign_dX0,strain_units,wall_seconds,stationary,"
+           "dZ0_error_over_R\n";
+      for (const auto& l : done) o << l << "\n";
+      require(bool(o.flush()), "cannot write " + tmp.string());
+    }
+    fs::rename(tmp, table);
   };
   write_table();
   long steps_here = 0;
@@ -552,7 +559,9 @@ int pair(const Args& args) {
         if (estimate.valid) f.dZ = estimate.value;
         dz_error = estimate.valid ? estimate.error : -1.0;
       }
-      std::ofstream t(table, std::ios::app);
+      // the row joins the table's rows in memory too: a later gap of this command that continues
+      // rewrites the table from them
+      std::ostringstream t;
       t.precision(8);
       t << W << "," << f.dZ << "," << f.dZ / W << "," << f.dX << ","
         << (f.dX > 0   ? 1
@@ -560,7 +569,8 @@ int pair(const Args& args) {
                        : 0)
         << "," << f.t << "," << wall << "," << (stationary ? "yes" : "no") << ",";
       if (dz_error >= 0) t << dz_error;
-      t << "\n";
+      done.push_back(t.str());
+      write_table();
       char means[128] = "";
       if (rule == "mean")
         std::snprintf(means, sizeof means, " (means over the last %g strain units; dZ ranged over %.4f R)", window,

@@ -63,4 +63,15 @@ grep -Eq "dZ0 = [0-9.]+ R = [0-9.]+ W [+]- 0[.][0-9]+ W, .* after 4 strain units
 cut -d, -f1-6,8,9 ffull/pair.csv > a.csv
 cut -d, -f1-6,8,9 fpart/pair.csv > b.csv
 diff a.csv b.csv > diff.log || { cat diff.log; fail "the continued fit-rule row differs from the uninterrupted one's"; }
+
+# two gaps not stationary by --t-max, continued by one command with a raised --t-max: the second
+# gap's continuation rewrites the table, which keeps the first gap's new row
+mopts="--gaps 3,3.5 --p 4 --box none --rule range --window 0.1"
+"$bics" pair -o two $mopts --t-max 0.3 > m1.log 2>&1 || { cat m1.log; fail "the two-gap study"; }
+[ "$(grep -c ',no,' two/pair.csv)" -eq 2 ] || { cat two/pair.csv; fail "both gaps not stationary at t = 0.3"; }
+"$bics" pair -o two $mopts --t-max 0.6 > m2.log 2>&1 || { cat m2.log; fail "the two gaps continued"; }
+[ "$(wc -l < two/pair.csv)" -eq 3 ] || { cat two/pair.csv; fail "the table keeps a row for each of the two gaps"; }
+grep -q '^3,.*,0.6,' two/pair.csv && grep -q '^3.5,.*,0.6,' two/pair.csv ||
+  { cat two/pair.csv; fail "both rows are those of the continued runs (to t = 0.6)"; }
+[ ! -e two/pair.csv.tmp ] || fail "the table's temporary file is left behind"
 echo "pair_resume: all checks passed"
