@@ -81,8 +81,8 @@ def limit_estimates(t, y, window, flat=0.0, every=1.0, from_first_maximum=False)
     """The estimates (t, value, error) an estimator updated every `every` time units makes along
     the series; error is None while an estimate has no error bar yet. With from_first_maximum
     only the data from the series' first maximum on count, once it is confirmed, or all of it once
-    the series has stayed within flat over 2 L (as bics pair does: its pairs overshoot their
-    distance)."""
+    a series started at its limit has stayed within flat since the start for 2 L (as bics pair
+    does: its pairs overshoot their distance)."""
     t, y = np.asarray(t, float), np.asarray(y, float)
     L = window
     out, history = [], []
@@ -94,8 +94,8 @@ def limit_estimates(t, y, window, flat=0.0, every=1.0, from_first_maximum=False)
         if i_max is None:
             i_max = first_maximum(t[:k + 1], y[:k + 1], L, flat)
             if i_max is None and flat > 0 and tk - t[0] >= 2.0 * L - eps:
-                w = y[(t >= tk - 2.0 * L - eps) & (t <= tk)]
-                if w.max() - w.min() <= flat:  # at rest over the longest fit window
+                w = y[:k + 1]
+                if w.max() - w.min() <= flat:  # at rest since the start
                     i_max = 0
             if i_max is None:
                 continue

@@ -100,9 +100,10 @@ LimitEstimate LimitEstimator::update() {
   const double eps = 1e-9 * std::max(1.0, std::abs(e.t));
   if (std::isnan(t_max_)) find_first_maximum();
   if (std::isnan(t_max_) && flat_ > 0.0 && e.t - t_.front() >= 2.0 * L - eps) {
-    // at rest over the longest fit window, whatever came before: its fits are its mean
-    const auto first = std::lower_bound(t_.begin(), t_.end(), e.t - 2.0 * L - eps);
-    const auto [lo, hi] = std::minmax_element(y_.begin() + (first - t_.begin()), y_.end());
+    // at rest since the start (started at its limit): its fits are its mean. Not at rest over a
+    // recent stretch only: a slow series can rest for long on its way (a capsule pair at W = 6
+    // stays within 0.1 % at 2.75 W for 40 strain units while dX decays to zero)
+    const auto [lo, hi] = std::minmax_element(y_.begin(), y_.end());
     if (*hi - *lo <= flat_) t_max_ = t_.front(), i_max_ = 0;
   }
   if (std::isnan(t_max_)) return e;

@@ -151,15 +151,18 @@ TEST_CASE("LimitEstimator from the first maximum: an overshoot's limit, and no m
   CHECK(turned.first_maximum() == Approx(29.4).margin(1.0));
   CHECK(s.t >= turned.first_maximum() + 50.0 - 1e-9);  // 2.5 windows of data after the maximum
   CHECK(std::abs(s.value - Z) <= s.error);
-  // a series that rises to its limit without a maximum is estimated only once at rest (within
-  // flat over 2 L): at t = 100 it still rises by 0.14 over 40 units, at t = 200 by 0.005
+  // a series that rises to its limit without a maximum is never estimated, even where it comes
+  // to rest (within flat over the last 40 units at t = 200: it might still turn)
   LimitEstimator rising(20.0, flat, true);
-  for (int i = 0; i <= 1000; ++i) rising.add(0.1 * i, Z - 1.4 * std::exp(-0.1 * i / 30.0));
+  for (int i = 0; i <= 2000; ++i) rising.add(0.1 * i, Z - 1.4 * std::exp(-0.1 * i / 30.0));
   CHECK_FALSE(rising.update().fitted);
   CHECK(std::isnan(rising.first_maximum()));
-  for (int i = 1001; i <= 2000; ++i) rising.add(0.1 * i, Z - 1.4 * std::exp(-0.1 * i / 30.0));
-  CHECK(rising.update().fitted);
-  CHECK(rising.first_maximum() == 0.0);
+  // one started at its limit, at rest within flat since the start, is its own limit
+  LimitEstimator resting(20.0, flat, true);
+  for (int i = 0; i <= 600; ++i) resting.add(0.1 * i, Z + 0.3 * flat * std::sin(0.9 * i));
+  REQUIRE(resting.update().fitted);
+  CHECK(resting.first_maximum() == 0.0);
+  CHECK(resting.history().back().value == Approx(Z).margin(0.3 * flat));
   // one that falls from the start has its maximum there
   LimitEstimator falling(20.0, flat, true);
   for (int i = 0; i <= 1000; ++i) {

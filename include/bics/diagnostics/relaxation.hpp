@@ -35,10 +35,10 @@ struct LimitEstimate {
 /// A series that overshoots its limit looks, at its turning point, like one that has come to
 /// rest there. With `from_first_maximum` the estimator uses only the data from the series' first
 /// maximum on: the maximum of its running mean over L/2 (centred), confirmed once that mean has
-/// fallen more than `flat` below it, or once the series has stayed within `flat` over the
-/// longest fit window (2 L: at rest there); no estimate before then. A series that falls from the
-/// start has its maximum at the start; one that rises to its limit without overshooting is
-/// estimated only once at rest (bics pair: its pairs start below their distance and overshoot it).
+/// fallen more than `flat` below it, or, for a series started at its limit, once it has stayed
+/// within `flat` since the start for 2 L; no estimate before then. A series that falls from the
+/// start has its maximum at the start; one that rises to its limit without overshooting is never
+/// estimated (bics pair: its pairs start below their distance and overshoot it).
 class LimitEstimator {
  public:
   explicit LimitEstimator(double window, double flat = 0.0, bool from_first_maximum = false);
