@@ -108,7 +108,7 @@ file(GLOB shipped_state_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/stat
 foreach(path ${shipped_state_scenes})
   get_filename_component(study_dir ${path} DIRECTORY)
   get_filename_component(study ${study_dir} NAME)
-  get_filename_component(scene ${path} NAME_WE)
+  get_filename_component(scene ${path} NAME_WLE)
   bics_expect("cli:check-state-${study}-${scene}" 0 "scene is valid" check ${path})
 endforeach()
 bics_expect("cli:check-missing-file" 1 "no-such-scene.toml" check ${PROJECT_SOURCE_DIR}/data/scenes/no-such-scene.toml)
