@@ -352,16 +352,10 @@ int pair(const Args& args) {
   MPI_Barrier(comm);
   auto write_table = [&]() {
     if (rank != 0) return;
-    // written whole to a temporary file and renamed over the table: never half a table
-    const fs::path tmp = table.string() + ".tmp";
-    {
-      std::ofstream o(tmp, std::ios::trunc);
-      o << "W_over_R,dZ0_over_R,dZ0_over_W,dX0_over_R,sign_dX0,strain_units,wall_seconds,stationary,"
-           "dZ0_error_over_R\n";
-      for (const auto& l : done) o << l << "\n";
-      require(bool(o.flush()), "cannot write " + tmp.string());
-    }
-    fs::rename(tmp, table);
+    std::string text =
+        "W_over_R,dZ0_over_R,dZ0_over_W,dX0_over_R,sign_dX0,strain_units,wall_seconds,stationary,dZ0_error_over_R\n";
+    for (const auto& l : done) text += l + "\n";
+    write_file_atomically(table, text, "is the disk full?");
   };
   write_table();
   long steps_here = 0;

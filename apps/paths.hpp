@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "bics/util/error.hpp"
@@ -64,6 +65,19 @@ inline void check_cache_file(const std::string& path) {
   require(detail::can_create_in(a),
           what + "cannot create files in " + a.string() +
               " (no permission, or a read-only file system); name a writable path or leave the key out");
+}
+
+/// Writes `text` to `path` whole: into `path`.tmp, then renamed over it, so that an interruption
+/// leaves the old file or the new one, never half of one. `fix` ends the message if it fails.
+inline void write_file_atomically(const std::filesystem::path& path, const std::string& text, const std::string& fix) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::trunc);
+    o << text;
+    o.close();
+    require(bool(o), "cannot write " + tmp.string() + "; " + fix);
+  }
+  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace bics::app

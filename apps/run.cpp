@@ -603,11 +603,7 @@ int run(const Args& args) {
     nlohmann::ordered_json timing = nlohmann::ordered_json::object();
     for (const auto& [name, seconds] : log::times()) timing[name] = seconds;
     j["timing_seconds_rank0"] = timing;
-    std::ofstream js(dir / "summary.json.tmp");
-    js << j.dump(2) << "\n";
-    js.close();
-    require(bool(js), "cannot write " + (dir / "summary.json.tmp").string() + "; is the disk full?");
-    fs::rename(dir / "summary.json.tmp", dir / "summary.json");
+    write_file_atomically(dir / "summary.json", j.dump(2) + "\n", "is the disk full?");
     std::printf("finished: t = %.6g, %d steps, %.1f s; results in %s\n", sim.time(), sim.steps(), wall,
                 out_dir.c_str());
   }

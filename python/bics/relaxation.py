@@ -104,7 +104,7 @@ def limit_estimates(t, y, window, flat=0.0, every=1.0, from_first_maximum=False)
         zs = []
         windows = []
         for f in (1.0, 1.5, 2.0):
-            m = (t >= tk - f * L - eps) & (t <= tk) & (np.arange(len(t)) >= i_max)
+            m = (t >= tk - f * L - eps) & (t <= tk)  # after the maximum: 2.5 L of data since it
             windows.append((f, t[m], y[m]))
         if any(len(tt) < 8 for _, tt, _ in windows):
             continue

@@ -87,14 +87,14 @@ def parse_values(text):
 
 OBS = re.compile(r"^(?P<col>[A-Za-z0-9_]+)@(?:t=(?P<t>[-0-9.eE+]+)|mean\((?P<ma>[-0-9.eE+]+),(?P<mb>[-0-9.eE+]+)\)"
                  r"|slope\((?P<sa>[-0-9.eE+]+),(?P<sb>[-0-9.eE+]+)\)|limit\((?P<lw>[0-9.eE+]+)\)|(?P<end>end))$")
-# named observables: what they stand for
-ALIASES = {"pair.dz0": "dZ@limit(20)"}
+# named observables, parsed: pair.dz0 is dZ@limit(20) from dZ's first maximum on, as bics pair's fit rule
+ALIASES = {"pair.dz0": ("dZ", "limit", (20.0, True))}
 
 
 def parse_observable(text):
-    if text.strip() == "pair.dz0":  # as bics pair's fit rule: from the first maximum of dZ on
-        return "dZ", "limit", (20.0, True)
-    m = OBS.match(ALIASES.get(text.strip(), text.strip()))
+    if text.strip() in ALIASES:
+        return ALIASES[text.strip()]
+    m = OBS.match(text.strip())
     if not m:
         raise StudyError(f"--observe {text}: not COL@t=T, COL@mean(A,B), COL@slope(A,B), COL@limit(L), COL@end "
                          "or pair.dz0 (for instance cell1_D@t=5 or dZ@mean(20,30))")

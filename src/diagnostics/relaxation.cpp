@@ -61,7 +61,7 @@ RelaxationFit fit_relaxation(const std::vector<double>& t, const std::vector<dou
 }
 
 LimitEstimator::LimitEstimator(double window, double flat, bool from_first_maximum)
-    : window_(window), flat_(flat), from_max_(from_first_maximum), t_max_(from_first_maximum ? NAN : 0.0) {
+    : window_(window), flat_(flat), t_max_(from_first_maximum ? NAN : 0.0) {
   require(window > 0.0, "LimitEstimator: the window must be positive");
 }
 

@@ -3,6 +3,9 @@
 // solve is needed, a bound on the GMRES iterations. Measured values are in docs/validation.md.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "bics/diagnostics/shape.hpp"
 #include "bics/scene/build.hpp"
@@ -215,12 +218,13 @@ TEST_CASE("A capsule at the paper's Ca with bending converges in p through its s
   // its tensions turn compressive, and D at t = 12 comes out 0.3178, 0.3159, 0.3089, 0.3058 at
   // p = 6, 8, 10, 12; with the reduced bending modulus 2.4e-3 it is 0.326472, 0.326358, 0.326281
   // and 0.326281 (docs/membrane.md, "Bending and convergence").
-  auto D_at_12 = [](int p) {
-    return run("[[cell]]\nmodel = \"capsule\"\nreduced_volume = 0.98\nlaw = \"neo-hookean\"\nCa = 0.15\n"
-               "bending = 2.4e-3\n[numerics]\np = " +
-                   std::to_string(p) + "\nload_upsample = 4\nintegrator = \"rk4\"\ndt = 0.02\n",
-               12.0)
-        .D_last;
+  // data/scenes/capsule-bending.toml, the scene of those numbers, at order p
+  std::ifstream in(std::string(BICS_SOURCE_DIR) + "/data/scenes/capsule-bending.toml");
+  REQUIRE(in);
+  std::stringstream scene;
+  scene << in.rdbuf();
+  auto D_at_12 = [&](int p) {
+    return run(std::regex_replace(scene.str(), std::regex("\np = [0-9]+"), "\np = " + std::to_string(p)), 12.0).D_last;
   };
   const double D6 = D_at_12(6), D8 = D_at_12(8), D10 = D_at_12(10);
   INFO("D at t = 12: " << D6 << ", " << D8 << ", " << D10 << " at p = 6, 8, 10");

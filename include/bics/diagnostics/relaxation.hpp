@@ -53,8 +53,7 @@ class LimitEstimator {
  private:
   void find_first_maximum();
   double window_, flat_;
-  bool from_max_;
-  double t_max_;
+  double t_max_;           // NaN until the first maximum is confirmed (0 without from_first_maximum)
   std::size_t i_max_ = 0;  // the data from the first maximum on
   std::vector<double> t_, y_;
   std::vector<LimitEstimate> history_;
