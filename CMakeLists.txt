@@ -24,6 +24,7 @@ pkg_search_module(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)  # summary.json
+find_package(CLI11 2.1 REQUIRED)           # the command line
 if(BICS_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
 endif()
@@ -102,8 +103,8 @@ target_compile_options(bics_core PRIVATE -fopenmp-simd -fno-math-errno)
 # ---- the command line -----------------------------------------------------------------
 add_executable(bics apps/main.cpp apps/accuracy.cpp apps/accuracy_surface.cpp apps/accuracy_membrane.cpp
                apps/accuracy_quadrature.cpp apps/accuracy_capsule.cpp apps/accuracy_green.cpp apps/accuracy_drag.cpp apps/accuracy_wall_grid.cpp apps/accuracy_wall_spectral.cpp apps/green.cpp apps/pair.cpp apps/probe.cpp
-               apps/check.cpp apps/run.cpp apps/help.cpp)
-target_link_libraries(bics PRIVATE bics_core bics_warnings nlohmann_json::nlohmann_json)
+               apps/check.cpp apps/run.cpp apps/cli.cpp)
+target_link_libraries(bics PRIVATE bics_core bics_warnings nlohmann_json::nlohmann_json CLI11::CLI11)
 # bics study runs the Python study tool of this source tree (python/bics/study.py)
 target_compile_definitions(bics PRIVATE BICS_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
 

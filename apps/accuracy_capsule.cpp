@@ -1,4 +1,4 @@
-// bics accuracy capsule [--csv] [--pmax P]
+// bics accuracy capsule
 //
 // What a digit of accuracy costs in a capsule run. An initially spherical neo-Hookean capsule,
 // Ca = 0.05 (G_s = 20), lambda = 1, in unbounded shear from rest to t = 0.3. Errors at t = 0.3:
@@ -58,7 +58,12 @@ double shape_distance(const sh::ShVector& a, const sh::ShVector& b) {
 }  // namespace
 
 int accuracy_capsule(const Args& args) {
-  const StudyOptions opt = parse_study_options(args, "capsule", 12, 6, 20);
+  StudyOptions opt;
+  if (!parse_study_options(
+          args, "capsule",
+          "A capsule in shear versus p and dt: its deformation against the finest run, and the seconds per step.", 12,
+          6, 20, opt))
+    return 0;
   AccuracyTable table(opt.csv);
   {
     const RunResult ref = run_capsule(std::max(16, opt.pmax + 4), 0.0015, solver::RkScheme::Heun2);

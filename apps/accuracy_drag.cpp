@@ -1,4 +1,4 @@
-// bics accuracy drag [--csv] [--pmax P]
+// bics accuracy drag
 //
 // What the wall kernels cost and deliver through the full solver: a rigid sphere (radius 1)
 // translating along the mid-plane between two walls, a/l = 0.1 ... 0.5 (l = W/2), drag ratio
@@ -20,7 +20,12 @@
 namespace bics::app {
 
 int accuracy_drag(const Args& args) {
-  const StudyOptions opt = parse_study_options(args, "drag", 8, 4, 16);
+  StudyOptions opt;
+  if (!parse_study_options(args, "drag",
+                           "A rigid sphere on the mid-plane between two walls through the solver, a/l = 0.1 ... 0.5, p "
+                           "= 4 ... pmax, against the expansion exact through (a/l)^5 and Faxen's series.",
+                           8, 4, 16, opt))
+    return 0;
   AccuracyTable table(opt.csv);
   using clock = std::chrono::steady_clock;
   for (double s : {0.1, 0.2, 0.3, 0.4, 0.5}) {

@@ -1,4 +1,4 @@
-// bics accuracy green [--csv] [--pairs N] [--gap W] [--tolmin T]
+// bics accuracy green
 //
 // What the tabulated two-wall kernel costs and how accurate it is. For requested tolerances
 // 1e-4, 1e-6, 1e-8, 1e-10 (down to --tolmin): the table size and build time, nanoseconds per
@@ -14,8 +14,6 @@
 
 #include "bics/kernels/two_wall.hpp"
 #include "bics/util/error.hpp"
-#include "commands.hpp"
-#include "parse.hpp"
 #include "table.hpp"
 
 namespace bics::app {
@@ -30,32 +28,22 @@ int accuracy_green(const Args& args) {
   bool csv = false;
   int pairs = 200;
   double W = 3.0, tolmin = 1e-10;
-  const std::string usage = "usage: bics accuracy green [--csv] [--pairs N] [--gap W] [--tolmin T]";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    auto value = [&]() -> double {
-      require(i + 1 < args.size(), args[i] + " needs a value; " + usage);
-      try {
-        return std::stod(args[++i]);
-      } catch (const std::exception&) {
-        throw Error(args[i - 1] + " takes a number; " + usage);
-      }
-    };
-    if (args[i] == "--csv")
-      csv = true;
-    else if (args[i] == "--pairs")
-      pairs = int(value());
-    else if (args[i] == "--gap")
-      W = value();
-    else if (args[i] == "--tolmin")
-      tolmin = value();
-    else if (args[i].rfind("-", 0) == 0 && args[i].rfind("--", 0) != 0) {
-      i += petsc_option(args, i, "bics accuracy green") - 1;
-    } else
-      throw Error("bics accuracy green: unknown argument '" + args[i] + "'; " + usage);
-  }
-  require(pairs >= 10 && pairs <= 100000, "--pairs must lie in [10, 100000]");
-  require(W > 0, "--gap must be positive");
-  require(tolmin >= 1e-11 && tolmin <= 1e-4, "--tolmin must lie in [1e-11, 1e-4]");
+  CommandLine cl("accuracy green",
+                 "What the tabulated two-wall kernel costs and how accurate it is: for tolerances 1e-4 ... --tolmin "
+                 "the table's size and build time, nanoseconds per tensor next to the free-space Stokeslet's, and "
+                 "the largest relative error of G and of its stress kernel against the exact evaluator over N "
+                 "random pairs in the gap.");
+  cl->add_flag("--csv", csv, "machine-readable output: the columns case,quantity,param,value,error,seconds");
+  cl->add_option("--pairs", pairs, "random pairs of points")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(whole_in(10, 100000));
+  cl->add_option("--gap", W, "the gap W (R)")->type_name("W")->capture_default_str()->check(number_in(0, 1e3, true));
+  cl->add_option("--tolmin", tolmin, "the smallest tolerance")
+      ->type_name("T")
+      ->capture_default_str()
+      ->check(number_in(1e-11, 1e-4));
+  if (!cl.parse(args)) return 0;
 
   // the random pairs and their exact kernels (computed once)
   const kernels::TwoWallKernel exact(W);

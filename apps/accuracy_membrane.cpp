@@ -1,4 +1,4 @@
-// bics accuracy membrane [--csv] [--pmax P]
+// bics accuracy membrane
 //
 // Accuracy and cost of the membrane loads versus p. Shapes: the capsule (nu = 0.98) and the RBC
 // (nu = 0.64) reference shapes, the current shape being the reference under the fixed smooth
@@ -42,7 +42,13 @@ double max_norm(const sh::GridVector& f) { return (f[0].square() + f[1].square()
 }  // namespace
 
 int accuracy_membrane(const Args& args) {
-  const StudyOptions opt = parse_study_options(args, "membrane", 48, 8, 48);
+  StudyOptions opt;
+  if (!parse_study_options(args, "membrane",
+                           "Accuracy and cost of the membrane loads versus p: each law's load on a capsule and the RBC "
+                           "under a smooth deformation, evaluated on the grid of order 2p (and without upsampling for "
+                           "Skalak C = 200), against p = 64, and the seconds of one load evaluation.",
+                           48, 8, 48, opt))
+    return 0;
   const bool csv = opt.csv;
   const int pmax = opt.pmax;
 

@@ -1,4 +1,4 @@
-// bics accuracy quadrature [--csv] [--pmax P]
+// bics accuracy quadrature
 //
 // The on-surface (singular) single and double layers versus p, and their cost. Shapes: the
 // ellipsoid (1, 0.8, 0.6) and the RBC (nu = 0.64); density g(x) = (1 + 0.3 y, sin x, z^2/2).
@@ -18,7 +18,13 @@ namespace bics::app {
 
 int accuracy_quadrature(const Args& args) {
   namespace shapes = surface::shapes;
-  const StudyOptions opt = parse_study_options(args, "quadrature", 24, 8, 36);
+  StudyOptions opt;
+  if (!parse_study_options(
+          args, "quadrature",
+          "The on-surface (singular) single and double layers of an ellipsoid and the RBC versus p, with the rotated "
+          "grid of order p or 2p, against p = 40, and the seconds of one layer potential at all grid points.",
+          24, 8, 36, opt))
+    return 0;
   auto g = [](const Eigen::Vector3d& x) {
     return Eigen::Vector3d(1.0 + 0.3 * x.y(), std::sin(x.x()), 0.5 * x.z() * x.z());
   };

@@ -1,4 +1,4 @@
-// bics accuracy surface [--csv] [--pmax P]
+// bics accuracy surface
 //
 // Spectral accuracy of the surface geometry versus the order p, and what it costs:
 //   ellipsoid         axes (1, 0.8, 0.6), parametrized (a sin t cos f, b sin t sin f, c cos t):
@@ -51,7 +51,14 @@ struct Case {
 }  // namespace
 
 int accuracy_surface(const Args& args) {
-  const StudyOptions opt = parse_study_options(args, "surface", 32, 6, pref);
+  StudyOptions opt;
+  if (!parse_study_options(
+          args, "surface",
+          "Spectral accuracy of the surface geometry versus the order p, and what it costs: area, volume, mean "
+          "curvature and Gauss-Bonnet of an ellipsoid (parametrized and radial), the RBC shape and a deformed RBC, "
+          "against exact values or p = 64, and the seconds of one geometry evaluation.",
+          32, 6, pref, opt))
+    return 0;
   const bool csv = opt.csv;
   const int pmax = opt.pmax;
 

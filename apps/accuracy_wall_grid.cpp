@@ -1,4 +1,4 @@
-// bics accuracy wall-grid [--csv] [--pmax P]
+// bics accuracy wall-grid
 //
 // What the grid of the two-wall kernel's smooth part costs and changes (numerics.wall_order):
 // three deformed, loaded capsules between walls W = 2.9 apart (two 3.1 R apart along the flow,
@@ -19,7 +19,12 @@
 namespace bics::app {
 
 int accuracy_wall_grid(const Args& args) {
-  const StudyOptions opt = parse_study_options(args, "wall-grid", 8, 6, 12);
+  StudyOptions opt;
+  if (!parse_study_options(args, "wall-grid",
+                           "Three capsules between two walls: the smooth wall part summed on grids of order p ... p - "
+                           "3 (numerics.wall_order), the velocity change and the seconds.",
+                           8, 6, 12, opt))
+    return 0;
   AccuracyTable table(opt.csv);
   kernels::TwoWallTable::Options o;
   o.tol = 1e-6;

@@ -1,4 +1,4 @@
-// bics accuracy wall-spectral [--csv] [--pairs N] [--gap W] [--box Ly,Lz]
+// bics accuracy wall-spectral
 //
 // The periodic two-wall smooth part (G_per minus the Stokeslet and both Blake images of the
 // nearest image) by the Ewald-type split of kernels/two_wall_spectral.hpp, summed mode by mode for
@@ -18,8 +18,6 @@
 #include "bics/kernels/two_wall.hpp"
 #include "bics/kernels/two_wall_spectral.hpp"
 #include "bics/util/error.hpp"
-#include "commands.hpp"
-#include "parse.hpp"
 #include "table.hpp"
 
 namespace bics::app {
@@ -28,28 +26,23 @@ int accuracy_wall_spectral(const Args& args) {
   bool csv = false;
   int pairs = 24;
   double W = 3.0, Ly = 18.0, Lz = 36.0;
-  const std::string usage = "usage: bics accuracy wall-spectral [--csv] [--pairs N] [--gap W] [--box Ly,Lz]";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    auto value = [&]() -> const std::string& {
-      require(i + 1 < args.size(), args[i] + " needs a value; " + usage);
-      return args[++i];
-    };
-    if (args[i] == "--csv")
-      csv = true;
-    else if (args[i] == "--pairs")
-      pairs = int(parse_number("--pairs", value()));
-    else if (args[i] == "--gap")
-      W = parse_number("--gap", value());
-    else if (args[i] == "--box") {
-      const Eigen::Vector3d b = parse_point("--box", value() + ",0");
-      Ly = b[0], Lz = b[1];
-    } else if (args[i].rfind("-", 0) == 0 && args[i].rfind("--", 0) != 0) {
-      i += petsc_option(args, i, "bics accuracy wall-spectral") - 1;
-    } else
-      throw Error("bics accuracy wall-spectral: unknown argument '" + args[i] + "'; " + usage);
-  }
-  require(pairs >= 4 && pairs <= 10000, "--pairs must lie in [4, 10000]");
-  require(W >= 1 && W <= 20, "--gap must lie in [1, 20] (R)");
+  std::vector<double> box = {Ly, Lz};
+  CommandLine cl("accuracy wall-spectral",
+                 "The periodic two-wall kernel's smooth part by its Ewald-type split, mode by mode for N pairs, "
+                 "against the table at 1e-10: xi, k_max, modes, the largest error, seconds per pair; then the fast "
+                 "sum over two cells' worth of points: its error, setup and seconds, next to the table's and the "
+                 "free-space Stokeslet's.");
+  cl->add_flag("--csv", csv, "machine-readable output: the columns case,quantity,param,value,error,seconds");
+  cl->add_option("--pairs", pairs, "pairs of points")->type_name("N")->capture_default_str()->check(whole_in(4, 10000));
+  cl->add_option("--gap", W, "the gap W (R)")->type_name("W")->capture_default_str()->check(number_in(1, 20));
+  cl->add_option("--box", box, "the periodic box")
+      ->type_name("Ly,Lz")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str()
+      ->check(number_in(0, 1e4, true));
+  if (!cl.parse(args)) return 0;
+  Ly = box[0], Lz = box[1];
   require(Ly > 0 && Lz > 0 && 0.5 * std::min(Ly, Lz) > 2.2 + 1e-9,
           "--box: each side must exceed 4.4 R (cells of radius 1.1 and their images kept apart), e.g. 18,36");
 

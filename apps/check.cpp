@@ -8,30 +8,22 @@
 
 #include "bics/scene/scene.hpp"
 #include "bics/util/error.hpp"
-#include "commands.hpp"
-#include "parse.hpp"
+#include "cli.hpp"
 #include "paths.hpp"
 
 namespace bics::app {
 
 int check(const Args& args) {
-  const std::string usage = "usage: bics check SCENE.toml [-o DIR]";
   std::string path, out_dir;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-o" || a == "--output") {
-      require(i + 1 < args.size(), "-o needs a directory; " + usage);
-      out_dir = args[++i];
-    } else if (a.rfind("--", 0) == 0)
-      throw Error("bics check: unknown option '" + a + "'; " + usage);
-    else if (a[0] == '-')
-      i += petsc_option(args, i, "bics check") - 1;
-    else if (path.empty())
-      path = a;
-    else
-      throw Error("bics check takes one scene (got '" + path + "' and '" + a + "'); " + usage);
-  }
-  require(!path.empty(), usage);
+  CommandLine cl("check",
+                 "Parses and validates SCENE, prints the resolved parameters, the dimensionless groups and the "
+                 "effects a run would compute, and checks the paths a run would write: its output directory and "
+                 "numerics.kernel_cache.",
+                 "Writes nothing; exit status 0 for a valid scene, 1 otherwise.");
+  cl->add_option("SCENE", path, "the scene (TOML, docs/user-guide.md)")->required();
+  cl->add_option("-o,--output", out_dir, "the output directory a run would write (default out/<scene name>)")
+      ->type_name("DIR");
+  if (!cl.parse(args)) return 0;
   const scene::Scene s = scene::load_scene(path);
   // the paths a run of it would write: its output directory (-o, or the default) and kernel cache
   if (out_dir.empty()) out_dir = "out/" + std::filesystem::path(path).stem().string();

@@ -23,7 +23,4 @@ int run(const Args& args);
 int pair(const Args& args);
 int probe(const Args& args);
 
-// The --help text of a subcommand, or nullptr for an unknown one.
-const char* command_help(const std::string& command);
-
 }  // namespace bics::app

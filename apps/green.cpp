@@ -1,9 +1,5 @@
-// bics green --walls none|one|two [--wall X] [--side +1|-1] [--gap W] --source x,y,z --target x,y,z
-//            [--regular] [--stress] [--exact|--fast [--tol T]] [--periodic Ly,Lz]
-//
-// Prints the 3x3 Green's function G of the domain (row: velocity component, column: force
-// component; u = G F/(8 pi mu), mu = 1), or with --regular G minus the free-space Stokeslet
-// (finite at coincident points). Axes: x normal to the walls, z the flow direction.
+// bics green: the Green's function of a domain between a source and a target point, printed as
+// a 3x3 matrix (or the stress kernel); `bics green --help` lists the options.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -13,66 +9,64 @@
 #include "bics/kernels/kernel.hpp"
 #include "bics/kernels/two_wall.hpp"
 #include "bics/util/error.hpp"
-#include "commands.hpp"
+#include "cli.hpp"
 #include "parse.hpp"
 
 namespace bics::app {
 
-namespace {
-const char* green_usage =
-    "usage: bics green --walls none|one|two [--wall X] [--side 1|-1] [--gap W] --source x,y,z --target x,y,z "
-    "[--regular] [--stress] [--exact|--fast [--tol T]] [--periodic Ly,Lz]";
-}  // namespace
-
 int green(const Args& args) {
-  std::string walls, evaluator = "fast";
+  std::string walls, source_s, target_s, periodic;
   double wall = 0.0, gap = 0.0, tol = 1e-6;
   int side = 1;
-  bool regular = false, stress = false, have_source = false, have_target = false, have_gap = false;
+  bool regular = false, stress = false, exact = false, fast = false;
+  CommandLine cl("green",
+                 "Prints the Green's function G of a domain (3x3, row = velocity component, column = force "
+                 "component, u = G F / (8 pi mu), mu = 1): free space, one wall at x = X (fluid on --side), or two "
+                 "walls at x = -W/2 and W/2; or its stress kernel. Axes: x normal to the walls, z the flow "
+                 "direction.");
+  cl->add_option("--walls", walls, "the domain")
+      ->type_name("none|one|two")
+      ->required()
+      ->check(one_of({"none", "one", "two"}));
+  cl->add_option("--source", source_s, "the source point (the force's)")
+      ->type_name("x,y,z")
+      ->required()
+      ->check(point3());
+  cl->add_option("--target", target_s, "the target point (the velocity's)")
+      ->type_name("x,y,z")
+      ->required()
+      ->check(point3());
+  cl->add_option("--wall", wall, "one wall: its position x = X")
+      ->type_name("X")
+      ->capture_default_str()
+      ->check(number_in(-1e6, 1e6));
+  cl->add_option("--side", side, "one wall: the fluid at x > X (1) or x < X (-1)")
+      ->type_name("1|-1")
+      ->capture_default_str()
+      ->check(one_of({"1", "-1"}));
+  cl->add_option("--gap", gap, "two walls: the gap W")->type_name("W")->check(number_in(0, 1e6, true));
+  cl->add_flag("--regular", regular, "G minus the free-space Stokeslet (finite at coincident points)");
+  cl->add_flag("--stress", stress, "the stress kernel T_ijk instead of G");
+  auto* ex = cl->add_flag("--exact", exact, "two walls by adaptive Hankel quadrature (the reference)");
+  cl->add_flag("--fast", fast, "two walls from the tabulated evaluator (the default)")->excludes(ex);
+  cl->add_option("--tol", tol, "the tabulated evaluator's tolerance")
+      ->type_name("T")
+      ->capture_default_str()
+      ->check(number_in(1e-12, 1e-2));
+  cl->add_option("--periodic", periodic, "two walls in a laterally periodic box Ly x Lz, e.g. 18,36")
+      ->type_name("Ly,Lz");
+  if (!cl.parse(args)) return 0;
+  const std::string evaluator = exact ? "exact" : "fast";
+  const Eigen::Vector3d source = parse_point("--source", source_s), target = parse_point("--target", target_s);
+  const bool have_gap = cl.given("--gap");
   double box_y = 0, box_z = 0;
-  Eigen::Vector3d source, target;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      require(i + 1 < args.size(), a + " needs a value; " + green_usage);
-      return args[++i];
-    };
-    if (a == "--walls")
-      walls = value();
-    else if (a == "--wall")
-      wall = parse_number(a, value());
-    else if (a == "--side")
-      side = int(parse_number(a, value()));
-    else if (a == "--gap")
-      gap = parse_number(a, value()), have_gap = true;
-    else if (a == "--source")
-      source = parse_point(a, value()), have_source = true;
-    else if (a == "--target")
-      target = parse_point(a, value()), have_target = true;
-    else if (a == "--regular")
-      regular = true;
-    else if (a == "--stress")
-      stress = true;
-    else if (a == "--exact")
-      evaluator = "exact";
-    else if (a == "--fast")
-      evaluator = "fast";
-    else if (a == "--tol")
-      tol = parse_number(a, value());
-    else if (a == "--periodic") {
-      const std::string v = value();
-      const auto c = v.find(',');
-      require(c != std::string::npos, "--periodic takes the box as Ly,Lz, e.g. --periodic 18,36");
-      box_y = parse_number(a, v.substr(0, c));
-      box_z = parse_number(a, v.substr(c + 1));
-      require(box_y > 0 && box_z > 0, "--periodic: the box lengths must be positive");
-    } else if (a.size() > 1 && a[0] == '-' && a[1] != '-')
-      i += petsc_option(args, i, "bics green") - 1;
-    else
-      throw Error("bics green: unknown argument '" + a + "'; " + green_usage);
+  if (!periodic.empty()) {
+    const auto c = periodic.find(',');
+    require(c != std::string::npos, "--periodic takes the box as Ly,Lz, e.g. --periodic 18,36");
+    box_y = parse_number("--periodic", periodic.substr(0, c));
+    box_z = parse_number("--periodic", periodic.substr(c + 1));
+    require(box_y > 0 && box_z > 0, "--periodic: the box lengths must be positive");
   }
-  require(!walls.empty(), std::string("bics green needs --walls none|one|two; ") + green_usage);
-  require(have_source && have_target, std::string("bics green needs --source and --target; ") + green_usage);
   require(regular || (target - source).norm() > 0,
           "source and target coincide: G is singular there (use --regular for G minus the free-space Stokeslet)");
   require(box_y == 0 || walls == "two", "--periodic applies to --walls two only");

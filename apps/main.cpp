@@ -1,15 +1,10 @@
 // bics: boundary-integral Stokes flow of deformable cells between two walls.
 //
-//   bics check data/scenes/capsule-shear.toml   validate a scene, print what it activates
-//   bics accuracy surface [--csv]     spectral accuracy and cost of the surface geometry
-//   bics accuracy membrane [--csv]    accuracy and cost of the membrane loads
-//   bics accuracy quadrature [--csv]  accuracy and cost of the on-surface layer potentials
-//   bics accuracy capsule [--csv]     accuracy versus p and dt of a capsule run, cost per step
-//   bics accuracy drag [--csv]        a rigid sphere between two walls against the exact drag expansion
-//   bics accuracy wall-grid [--csv]   the smooth wall part on coarser grids: velocity change, cost
-//   bics green --walls one --source 1,0,0 --target 1.5,0,0.2    the one-wall Green's function
+//   bics help                    the commands (cli.cpp's command_summaries)
+//   bics COMMAND --help          a command's options, generated from their declarations (cli.hpp)
 //
-// Every subcommand accepts PETSc options (-log_view, -help, ...) after its own arguments.
+// Every command accepts PETSc options (-log_view, -help, ...) after its own arguments; bics study and
+// bics compare are the Python tools python/bics/study.py and compare.py.
 #include <petscsys.h>
 
 #include <unistd.h>
@@ -24,37 +19,26 @@
 #include "bics/util/error.hpp"
 #include "bics/util/petsc_env.hpp"
 #include "bics/version.hpp"
-#include "commands.hpp"
+#include "cli.hpp"
 #include "parse.hpp"
 
 namespace {
-const char* usage =
-    "usage: bics COMMAND [ARGS] [PETSc options]\n"
-    "\n"
-    "commands:\n"
-    "  run SCENE [-o DIR] [--overwrite|--resume|--from CHECKPOINT [--allow-changed KEY,...]] [--max-steps N]\n"
-    "                           run a scene: diagnostics.csv, summary.json, checkpoints\n"
-    "  check SCENE [-o DIR]     validate a scene and the paths a run writes, print its parameters and active effects\n"
-    "  pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,...] [--box Ly,Lz] [--t-max T]\n"
-    "                           pair interaction between two walls until dZ is stationary\n"
-    "  probe SCENE [--state FILE] --at x,y,z | --line x,y,z:x,y,z:N [--radius R] [-o FILE]\n"
-    "                           the flow of the scene's cells at points (CSV)\n"
-    "  probe SCENE [--state FILE] --cell-velocities [--cells I,J,...|none]\n"
-    "                           each cell's velocity, from some cells' loads only (CSV)\n"
-    "  accuracy STUDY [--csv]   error-versus-cost tables; STUDY: surface, membrane,\n"
-    "                           quadrature, capsule, green, drag, wall-grid\n"
-    "  study SCENE --vary KEY=V1,V2,... --observe OBS[,...] [--set KEY=V] [-o DIR] [--jobs N]\n"
-    "                           convergence ladders of a scene: value, error, observed order, cost (CSV, figure)\n"
-    "  compare --run DIR --hemocell OUTPUTDIR --walls Z0,Z1 --R R --shear-rate G | --csv FILE [-o DIR]\n"
-    "                           an LBM result next to a bics run: differences (CSV, Markdown), figure\n"
-    "  green --walls none|one|two --source x,y,z --target x,y,z [--wall X] [--gap W] [--regular] [--stress]\n"
-    "        [--exact|--fast [--tol T]] [--periodic Ly,Lz]\n"
-    "                           print the domain's Green's function (3x3)\n"
-    "  version                  print the version\n"
-    "  help                     this text\n"
-    "\n"
-    "bics COMMAND --help describes a command's options and outputs.\n";
+// bics help: every command with its arguments and what it does (cli.cpp's command_summaries)
+std::string usage() {
+  std::string u = "usage: bics COMMAND [ARGS] [PETSc options]\n\ncommands:\n";
+  for (const auto& c : bics::app::command_summaries()) {
+    std::string head = std::string("  ") + c.name + " " + c.synopsis;
+    if (head.size() > 40)
+      head += "\n" + std::string(42, ' ');
+    else
+      head.resize(42, ' ');
+    u += head + c.summary + "\n";
+  }
+  return u +
+         "\n`bics COMMAND --help` lists a command's options with their defaults and what it writes. PETSc options\n"
+         "(-log_view, -help, -bics_ksp_monitor) follow a command's own.\n";
 }
+}  // namespace
 
 // PETSc options that nothing used: a misspelling, or an option for a part this command did not run
 // (-bics_ksp_monitor where nothing needed GMRES). Reported as an error once the command is done.
@@ -116,7 +100,8 @@ int exec_python_tool(const std::string& tool, int argc, char** argv) {
 int main(int argc, char** argv) {
   if (argc > 1 && (std::string(argv[1]) == "study" || std::string(argv[1]) == "compare"))
     return exec_python_tool(argv[1], argc, argv);
-  bics::PetscEnvironment env(&argc, &argv, usage);
+  const std::string text = usage();
+  bics::PetscEnvironment env(&argc, &argv, text.c_str());
   if (env.status() != 0) return 1;
   // `bics ... | head` should end quietly, as any command-line tool does, not in PETSc's handler
   std::signal(SIGPIPE, SIG_DFL);
@@ -124,18 +109,11 @@ int main(int argc, char** argv) {
   bics::app::Args args(argv + 1, argv + argc);
   try {
     if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
-      if (root) std::fputs(usage, args.empty() ? stderr : stdout);
+      if (root) std::fputs(text.c_str(), args.empty() ? stderr : stdout);
       return args.empty() ? 2 : 0;
     }
     const std::string cmd = args[0];
     args.erase(args.begin());
-    for (const auto& a : args)
-      if (a == "--help") {
-        const char* text = bics::app::command_help(cmd);
-        if (!text) break;  // an unknown command is reported below
-        if (root) std::fputs(text, stdout);
-        return 0;
-      }
     if (cmd == "version" || cmd == "--version") {
       if (root) std::printf("bics %s\n", bics::version);
       return 0;
@@ -148,7 +126,7 @@ int main(int argc, char** argv) {
     if (cmd == "pair") rc = bics::app::pair(args);
     if (cmd == "probe") rc = bics::app::probe(args);
     if (rc >= 0) return rc == 0 && report_unused_petsc_options(root) ? 1 : rc;
-    if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), usage);
+    if (root) std::fprintf(stderr, "bics: unknown command '%s'\n\n%s", cmd.c_str(), text.c_str());
     return 2;
   } catch (const bics::Error& e) {
     if (root) std::fprintf(stderr, "bics: error: %s\n", e.what());

@@ -1,8 +1,4 @@
-// bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA]
-//           [--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--load-upsample U] [--wall-order Q]
-//           [--integrator rk4|heun|semi-implicit|ros2] [--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T]
-//           [--rule fit|range|mean] [--accuracy A] [--fit-window L] [--window T] [--tol V] [--dx-rel X]
-//           [--box Ly,Lz|none] [--wall-smooth table|spectral] [--volume-correction E] [--max-steps N]
+// bics pair [options]: `bics pair --help` lists them, from their declarations below.
 //
 // The pair-interaction study between two walls. For each gap W two cells start on the mid-plane:
 // capsules (reduced volume 0.98, neo-Hookean or Skalak with area dilation C, capillary number CA in
@@ -40,8 +36,7 @@
 #include "bics/surface/surface.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/mpi.hpp"
-#include "commands.hpp"
-#include "parse.hpp"
+#include "cli.hpp"
 #include "paths.hpp"
 
 namespace bics::app {
@@ -49,15 +44,6 @@ namespace bics::app {
 namespace fs = std::filesystem;
 
 namespace {
-const char* pair_usage =
-    "usage: bics pair [-o DIR] [--model capsule|rbc|rigid] [--gaps W1,W2,...] [--dz0 F] [--dx0 D] [--ca CA] "
-    "[--law neo-hookean|skalak] [--c C] [--bending KB] [--p P] [--load-upsample U] [--wall-order Q] [--integrator "
-    "rk4|heun|semi-implicit|ros2] "
-    "[--dt DT] [--precondition-every N] [--gmres-rtol E] [--t-max T] [--rule fit|range|mean] [--accuracy A] "
-    "[--fit-window L] "
-    "[--window T] [--tol V] [--dx-rel X] [--box Ly,Lz|none] [--wall-smooth table|spectral] [--volume-correction E] "
-    "[--max-steps N]";
-
 std::vector<double> parse_list(const std::string& key, const std::string& v) {
   std::vector<double> out;
   std::stringstream ss(v);
@@ -74,7 +60,6 @@ std::vector<double> parse_list(const std::string& key, const std::string& v) {
   require(!out.empty(), key + " needs at least one value");
   return out;
 }
-double parse_value(const std::string& key, const std::string& v) { return parse_list(key, v).at(0); }
 
 // reduced bending modulus kappa_b/(G_s R^2) of an RBC: 2e-19 J, G_s = 5.3 uN/m, R = 4 um; the
 // paper's capsules are its RBC membrane at another reduced volume. Without bending a capsule's
@@ -109,11 +94,9 @@ int pair(const Args& args) {
   double dz0 = 1.2, dx0 = 0.05, Ca = 0.15, bending = -1.0, dt = 0.02, t_max = 200.0, window = 5.0, tol = 1e-3;
   double dx_rel = 0.05;
   std::string rule = "fit";
-  double accuracy = 0.01, fit_window = 20.0;        // --rule fit: the relative error bar asked for, the fits' window
-  bool range_options = false, fit_options = false;  // --window, --tol, --dx-rel given; --accuracy, --fit-window given
+  double accuracy = 0.01, fit_window = 20.0;  // --rule fit: the relative error bar asked for, the fits' window
   bool unbounded = false;
   double gmres_rtol = 1e-10;
-  bool ca_given = false, rtol_given = false;
   double C = -1.0;                                    // Skalak's area dilation; < 0: the paper's 200
   int p = 6, wall_order = 0, precondition_every = 0;  // 0: p; 0: the scene's default
   int load_upsample = -1;                             // -1: 4 for membranes, else the scene's default
@@ -121,122 +104,179 @@ int pair(const Args& args) {
   double volume_correction = 0.0;  // --volume-correction: the scene's volume_correction (0: none)
   std::vector<double> box;
   std::string wall_smooth;  // --wall-smooth; empty: spectral in boxes whose shorter side is 12 R or more
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      require(i + 1 < args.size(), a + " needs a value; " + pair_usage);
-      return args[++i];
-    };
-    if (a == "-o")
-      out_dir = value();
-    else if (a == "--gaps")
-      gaps = parse_list(a, value());
-    else if (a == "--dz0")
-      dz0 = parse_value(a, value());
-    else if (a == "--dx0")
-      dx0 = parse_value(a, value());
-    else if (a == "--model")
-      model = value();
-    else if (a == "--ca")
-      Ca = parse_value(a, value()), ca_given = true;
-    else if (a == "--law")
-      law = value();
-    else if (a == "--c")
-      C = parse_value(a, value());
-    else if (a == "--precondition-every")
-      precondition_every = int(parse_value(a, value()));
-    else if (a == "--bending")
-      bending = parse_value(a, value());
-    else if (a == "--p")
-      p = int(parse_value(a, value()));
-    else if (a == "--load-upsample")
-      load_upsample = int(parse_value(a, value()));
-    else if (a == "--wall-order")
-      wall_order = int(parse_value(a, value()));
-    else if (a == "--integrator")
-      integrator = value();
-    else if (a == "--gmres-rtol")
-      gmres_rtol = parse_value(a, value()), rtol_given = true;
-    else if (a == "--dt")
-      dt = parse_value(a, value());
-    else if (a == "--t-max")
-      t_max = parse_value(a, value());
-    else if (a == "--window")
-      window = parse_value(a, value()), range_options = true;
-    else if (a == "--tol")
-      tol = parse_value(a, value()), range_options = true;
-    else if (a == "--dx-rel")
-      dx_rel = parse_value(a, value()), range_options = true;
-    else if (a == "--accuracy")
-      accuracy = parse_value(a, value()), fit_options = true;
-    else if (a == "--fit-window")
-      fit_window = parse_value(a, value()), fit_options = true;
-    else if (a == "--rule")
-      rule = value();
-    else if (a == "--box") {
-      const std::string& v = value();
-      if (v == "none")
-        unbounded = true, box.clear();
-      else
-        box = parse_list(a, v), unbounded = false;
-    } else if (a == "--volume-correction")
-      volume_correction = parse_value(a, value());
-    else if (a == "--wall-smooth")
-      wall_smooth = value();
-    else if (a == "--max-steps")
-      max_steps = long(parse_value(a, value()));
-    else if (a.rfind("--", 0) == 0 || a == "-h")
-      throw Error("bics pair: unknown option '" + a + "'; " + pair_usage);
-    else if (a[0] == '-')
-      i += petsc_option(args, i, "bics pair") - 1;
-    else
-      throw Error("bics pair takes no positional arguments (got '" + a + "'); " + pair_usage);
-  }
-  require(model == "capsule" || model == "rbc" || model == "rigid",
-          "--model must be capsule, rbc or rigid (got '" + model + "')");
-  require(gmres_rtol > 0 && gmres_rtol <= 1e-2, "--gmres-rtol must lie in (0, 1e-2]");
+  std::string box_s;
+  CommandLine cl(
+      "pair",
+      "The pair interaction between two walls, in the paper's periodic box: for each gap W two cells start on the "
+      "mid-plane at (-D, 0, -F W/2) and (D, 0, F W/2) in shear along z and run until their stationary distance dZ0 "
+      "is known to the accuracy asked for (the limit of dZ(t) fitted as it relaxes, with an error bar), or until "
+      "the time limit.",
+      "Writes into DIR pair.csv (W/R, dZ0/R, dZ0/W, dX0/R, the sign of dX0, strain units, wall seconds, "
+      "stationary, dZ0's error bar in R), and per gap orbit-W<W>.csv (t, dX, dZ), scene-W<W>.toml (the scene that "
+      "ran) and state-W<W>.h5 (its last state, saved every strain unit). Run again, the same command skips the "
+      "gaps in pair.csv and continues an interrupted gap from its state; with a larger --t-max it also continues "
+      "a gap reported as not stationary. Another command on an unfinished gap is refused.\n"
+      "Plots: /usr/bin/python3 scripts/plot_pair_study.py DIR");
+  cl->add_option("-o,--output", out_dir, "output directory")->type_name("DIR")->capture_default_str();
+  cl->add_option("--model", model,
+                 "the cells: capsules of reduced volume 0.98, RBCs (0.64, lying flat) or rigid spheres")
+      ->type_name("M")
+      ->capture_default_str()
+      ->check(one_of({"capsule", "rbc", "rigid"}));
+  cl->add_option("--gaps", gaps, "the gaps W/R (a capsule spans 1.8 R)")
+      ->type_name("W1,W2,...")
+      ->delimiter(',')
+      ->default_str("2.9,3.5,4,5,6")
+      ->check(number_in(2.5, 100));
+  cl->add_option("--dz0", dz0, "initial dZ in units of W")
+      ->type_name("F")
+      ->capture_default_str()
+      ->check(number_in(0.5, 10, true, true));
+  cl->add_option("--dx0", dx0, "initial half offset normal to the walls, in R")
+      ->type_name("D")
+      ->capture_default_str()
+      ->check(number_in(-0.3, 0.3, true, true));
+  cl->add_option("--ca", Ca, "capillary number in G_s units")
+      ->type_name("CA")
+      ->capture_default_str()
+      ->check(number_in(0, 100, true));
+  cl->add_option("--law", law, "membrane law")
+      ->type_name("L")
+      ->capture_default_str()
+      ->check(one_of({"neo-hookean", "skalak"}));
+  cl->add_option("--c", C, "Skalak's area dilation K_alpha/G_s (with --law skalak)")
+      ->type_name("C")
+      ->default_str("200, the paper's")
+      ->check(number_in(0, 1e6, true));
+  cl->add_option("--bending", bending,
+                 "reduced bending modulus kappa_b/(G_s R^2); 0 switches it off, and a capsule's shape then does "
+                 "not converge in P (docs/membrane.md)")
+      ->type_name("KB")
+      ->default_str("2.4e-3, an RBC's")
+      ->check(number_in(0, 10));
+  cl->add_option("--p", p, "spherical-harmonic order (rbc needs at least 6)")
+      ->type_name("P")
+      ->capture_default_str()
+      ->check(whole_in(2, 64));
+  cl->add_option("--load-upsample", load_upsample,
+                 "the membrane loads' grid of order U x P, with P x U <= 128: on the quadrature grids' 2P they "
+                 "alias, by 0.2 % of dZ at t = 20 at P = 6 (0.8 % without bending); 4 costs 6 % more time "
+                 "(docs/validation.md)")
+      ->type_name("U")
+      ->default_str("4 where P x 4 <= 128")
+      ->check(whole_in(1, 8));
+  cl->add_option("--wall-order", wall_order,
+                 "order of the target grid for the wall kernel's smooth part, 2 ... P (P - 2 takes two thirds of "
+                 "the time, docs/walls.md)")
+      ->type_name("Q")
+      ->default_str("P");
+  cl->add_option("--integrator", integrator,
+                 "the time stepping: rk4 and heun explicit with a fixed step; semi-implicit and ros2 for stiff "
+                 "membranes (Skalak C = 200), with a per-cell preconditioner")
+      ->type_name("I")
+      ->capture_default_str()
+      ->check(one_of({"rk4", "heun", "semi-implicit", "ros2"}));
+  cl->add_option("--precondition-every", precondition_every,
+                 "semi-implicit, ros2: steps between rebuilds of the preconditioner")
+      ->type_name("N")
+      ->default_str("20")
+      ->check(whole_in(1, 1000000));
+  cl->add_option("--dt", dt, "time step in strain units")
+      ->type_name("DT")
+      ->capture_default_str()
+      ->check(number_in(0, 1, true));
+  cl->add_option("--gmres-rtol", gmres_rtol,
+                 "GMRES tolerance: rigid spheres' solve (default 1e-10), the semi-implicit steps' systems "
+                 "(default 1e-8)")
+      ->type_name("E")
+      ->check(number_in(0, 1e-2, true));
+  cl->add_option("--t-max", t_max, "strain units before a gap is reported as not stationary")
+      ->type_name("T")
+      ->capture_default_str()
+      ->check(number_in(0, 1e6, true));
+  cl->add_option("--rule", rule,
+                 "fit: every strain unit dZ(t) = Z + B exp(-t/tau) is fitted over the last L, 1.5 L and 2 L strain "
+                 "units; dZ0 is the mean of the three Z, its error bar the larger of their spread and the change of "
+                 "dZ0 over the last L/2; the gap is done when the error bar is within A dZ0. The fits use dZ from "
+                 "its first maximum on (the pair overshoots its distance; at the turning point dZ looks as if at "
+                 "rest). range: dZ and dX themselves within V T over the last T strain units, dX also within X "
+                 "|dX|; mean: their means over the last two windows within those bounds of each other, the last "
+                 "window's means reported (for a pair that oscillates about its distance; use several periods, "
+                 "--window 15)")
+      ->type_name("R")
+      ->capture_default_str()
+      ->check(one_of({"fit", "range", "mean"}));
+  cl->add_option("--accuracy", accuracy, "fit: the relative error bar of dZ0 asked for")
+      ->type_name("A")
+      ->capture_default_str()
+      ->check(number_in(0, 0.5, true, true));
+  cl->add_option("--fit-window", fit_window, "fit: the shortest fit window in strain units")
+      ->type_name("L")
+      ->capture_default_str()
+      ->check(number_in(1, 1e6));
+  cl->add_option("--window", window, "range, mean: stationarity window T in strain units")
+      ->type_name("T")
+      ->capture_default_str()
+      ->check(number_in(0, 1e6, true));
+  cl->add_option("--tol", tol, "range, mean: tolerance V in R per strain unit")
+      ->type_name("V")
+      ->capture_default_str()
+      ->check(number_in(0, 1, true));
+  cl->add_option("--dx-rel", dx_rel, "range, mean: dX also within X |dX| over the window (0: only the absolute bound)")
+      ->type_name("X")
+      ->capture_default_str()
+      ->check(number_in(0, 1, false, true));
+  cl->add_option("--box", box_s,
+                 "the periodic box Ly,Lz (dZ by minimum image), or none: an unbounded gap; default the paper's: "
+                 "18,36 for capsules and rigid spheres, 12,27 for RBCs")
+      ->type_name("Ly,Lz|none");
+  cl->add_option("--wall-smooth", wall_smooth,
+                 "the walls' smooth part: by its Ewald-type split (spectral; the default in boxes whose shorter "
+                 "side is 12 R or more) or from the table")
+      ->type_name("S")
+      ->check(one_of({"table", "spectral"}));
+  cl->add_option("--volume-correction", volume_correction,
+                 "restore a cell's volume (a uniform normal shift) when |dV/V0| exceeds E (0: never; 1e-4 for long "
+                 "semi-implicit runs)")
+      ->type_name("E")
+      ->capture_default_str()
+      ->check(number_in(0, 1e-2));
+  cl->add_option("--max-steps", max_steps, "stop after N steps, the gap's state saved (for batch jobs)")
+      ->type_name("N")
+      ->check(whole_in(1, std::numeric_limits<long>::max()));
+  if (!cl.parse(args)) return 0;
+  const bool ca_given = cl.given("--ca"), rtol_given = cl.given("--gmres-rtol");
+  const bool range_options = cl.given("--window") || cl.given("--tol") || cl.given("--dx-rel");
+  const bool fit_options = cl.given("--accuracy") || cl.given("--fit-window");
+  if (box_s == "none")
+    unbounded = true;
+  else if (!box_s.empty())
+    box = parse_list("--box", box_s);
   const bool semi_implicit = integrator == "semi-implicit" || integrator == "ros2";
-  require(integrator == "rk4" || integrator == "heun" || semi_implicit,
-          "--integrator must be rk4, heun, semi-implicit or ros2 (got '" + integrator + "')");
   require(precondition_every == 0 || semi_implicit,
           "--precondition-every applies to --integrator semi-implicit or ros2 only; remove it");
-  require(precondition_every >= 0, "--precondition-every must be a positive number of steps");
   require(model != "rigid" || (!ca_given && bending < 0 && law == "neo-hookean" && C < 0),
           "--ca, --law, --c and --bending do not apply to rigid spheres; remove them");
   require(!semi_implicit || model != "rigid",
           "rigid spheres have no membrane to step implicitly; use --integrator rk4 or heun");
-  require(law == "neo-hookean" || law == "skalak", "--law must be neo-hookean or skalak (got '" + law + "')");
   require(C < 0 || law == "skalak", "--c is Skalak's area dilation; add --law skalak or remove it");
   if (law == "skalak" && C < 0) C = 200.0;  // the paper's C = kappa_alpha/kappa_s
   require(wall_order == 0 || (wall_order >= 2 && wall_order <= p),
           "--wall-order must lie in [2, p] (p = " + std::to_string(p) + "); leave it out for p");
-  require(load_upsample == -1 || (load_upsample >= 1 && load_upsample <= 8 && p * load_upsample <= 128),
-          "--load-upsample must lie in [1, 8] with P x U <= 128 (P = " + std::to_string(p) +
+  require(load_upsample == -1 || p * load_upsample <= 128,
+          "--load-upsample: P x U must be at most 128 (P = " + std::to_string(p) +
               "); leave it out for the quadrature grids' order");
   require(model != "rbc" || p >= 6, "--model rbc needs --p 6 or more (the Evans-Fung shape has degree 5)");
   if (bending < 0) bending = kPaperBending;
   // the membrane loads on 4p: on the quadrature grids' 2p they alias, by 0.2 % of dZ at t = 20 at
   // p = 6 with bending (0.8 % without), for 6 % of the time (docs/validation.md)
   if (load_upsample < 0 && model != "rigid" && 4 * p <= 128) load_upsample = 4;
-  for (double W : gaps)
-    require(W >= 2.5 && W <= 100, "--gaps: each gap must lie in [2.5, 100] (R); a capsule spans 1.8R");
-  require(dz0 > 0.5 && dz0 < 10, "--dz0 (the initial dZ in units of W) must lie in (0.5, 10)");
-  require(std::abs(dx0) < 0.3, "--dx0 must lie in (-0.3, 0.3) (R)");
-  require(rule == "fit" || rule == "range" || rule == "mean", "--rule must be fit, range or mean (got '" + rule + "')");
   require(rule != "fit" || !range_options,
           "--window, --tol and --dx-rel belong to --rule range or mean; the default rule "
           "(fit) takes --accuracy and --fit-window");
   require(rule == "fit" || !fit_options,
           "--accuracy and --fit-window belong to --rule fit; remove them or drop --rule " + rule);
-  require(accuracy > 0 && accuracy < 0.5,
-          "--accuracy (the relative error bar of dZ0 asked for) must lie in (0, 0.5), e.g. 0.01");
-  require(fit_window >= 1, "--fit-window must be at least 1 strain unit");
   require(rule == "fit" || (window > 0 && t_max > 2 * window), "--t-max must exceed twice --window");
-  require(dx_rel >= 0 && dx_rel < 1, "--dx-rel must lie in [0, 1) (0: dX only needs to stay within tol x window)");
-  require(tol > 0, "--tol must be positive");
-  require(max_steps == -1 || max_steps > 0, "--max-steps must be a positive number of steps");
-  require(volume_correction >= 0 && volume_correction <= 1e-2,
-          "--volume-correction (the |dV/V0| above which a cell's volume is restored) must lie in [0, 1e-2]");
   require(box.empty() || (box.size() == 2 && box[0] > 0 && box[1] > 0),
           "--box takes two positive lengths Ly,Lz, e.g. 18,36, or none");
   // the paper's periodic boxes: 18 R x 36 R for capsules (and the rigid control), 12 R x 27 R for RBCs
@@ -244,8 +284,6 @@ int pair(const Args& args) {
     box = model == "rbc" ? std::vector<double>{12.0, 27.0} : std::vector<double>{18.0, 36.0};
   // the smooth wall part by its Ewald-type split where it pays: its setup grows as the box shrinks
   // (docs/walls.md); the table otherwise
-  require(wall_smooth.empty() || wall_smooth == "table" || wall_smooth == "spectral",
-          "--wall-smooth must be table or spectral (got '" + wall_smooth + "')");
   require(wall_smooth != "spectral" || !box.empty(),
           "--wall-smooth spectral needs a periodic box; remove --box none or it");
   if (wall_smooth.empty())

@@ -1,15 +1,7 @@
-// bics probe SCENE [--state FILE] --at x,y,z [--at ...] [--line x,y,z:x,y,z:N] [--radius R]
-//             [--cells I,J,...] [-o FILE]
-// bics probe SCENE [--state FILE] --cell-velocities [--cells I,J,...|none] [-o FILE]
-//
-// The flow of a scene's cells (as they start, or in a saved state) at points in the fluid, from
-// probe spheres that carry no load (solver/probe.hpp): the velocity at each point, its mean over
-// the probe sphere (Faxen's velocity of a free rigid sphere of that radius there) and its Laplacian.
-// --cells keeps the flow of some cells only, the others left out of the fluid (the flow one cell
-// of a pair makes where the other one is). --cell-velocities gives instead every cell's centroid
-// velocity, with only the loads of the cells --cells names (all of them by default, none with
-// "none"); the others stay in the fluid, unloaded. CSV on stdout or in FILE (written only when
-// everything was evaluated). One rank.
+// bics probe SCENE: the flow of a scene's cells (as they start, or in a saved state) at points in
+// the fluid, from probe spheres that carry no load (solver/probe.hpp): the velocity at each point,
+// its mean over the probe sphere and its Laplacian; or, with --cell-velocities, every cell's
+// centroid velocity from some cells' loads only. `bics probe --help` lists the options.
 #include <petscsys.h>
 
 #include <cmath>
@@ -22,17 +14,12 @@
 #include "bics/scene/build.hpp"
 #include "bics/solver/probe.hpp"
 #include "bics/surface/surface.hpp"
-#include "commands.hpp"
+#include "cli.hpp"
 #include "parse.hpp"
 
 namespace bics::app {
 
 namespace {
-const char* probe_usage =
-    "usage: bics probe SCENE [--state FILE] --at x,y,z [--at x,y,z ...] [--line x,y,z:x,y,z:N] [--radius R] [--cells "
-    "I,J,...] [-o FILE]\n"
-    "       bics probe SCENE [--state FILE] --cell-velocities [--cells I,J,...|none] [-o FILE]";
-
 std::string point_str(const Eigen::Vector3d& p) {
   char b[96];
   std::snprintf(b, sizeof b, "(%g, %g, %g)", p[0], p[1], p[2]);
@@ -81,46 +68,70 @@ int probe(const Args& args) {
   std::vector<int> keep;  // 1-based cells whose flow is taken (empty: all)
   double radius = 1.0;
   bool cell_velocities = false, no_loads = false, radius_given = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      require(i + 1 < args.size(), a + " needs a value; " + probe_usage);
-      return args[++i];
-    };
-    if (a == "--state")
-      state = value();
-    else if (a == "--at")
-      centers.push_back(parse_point(a, value()));
-    else if (a == "--line") {
-      const auto l = parse_line(value());
-      centers.insert(centers.end(), l.begin(), l.end());
-    } else if (a == "--radius")
-      radius = parse_number(a, value()), radius_given = true;
-    else if (a == "--cell-velocities")
-      cell_velocities = true;
-    else if (a == "--cells" && i + 1 < args.size() && args[i + 1] == "none")
-      no_loads = true, ++i;
-    else if (a == "--cells") {
-      std::stringstream ss(value());
-      std::string item;
-      while (std::getline(ss, item, ',')) {
-        const double k = parse_number("--cells", item);
-        require(k >= 1 && k == std::floor(k), "--cells takes cell numbers from 1 on such as 1,3 (got '" + item + "')");
-        keep.push_back(int(k));
-      }
-      require(!keep.empty(), "--cells needs at least one cell number");
-    } else if (a == "-o")
-      out_file = value();
-    else if (a.rfind("--", 0) == 0)
-      throw Error("bics probe: unknown option '" + a + "'; " + probe_usage);
-    else if (a[0] == '-')
-      i += petsc_option(args, i, "bics probe") - 1;
-    else if (scene_path.empty())
-      scene_path = a;
-    else
-      throw Error("bics probe takes one scene (got '" + scene_path + "' and '" + a + "'); " + probe_usage);
+  std::string cells;
+  CommandLine cl(
+      "probe",
+      "The flow of the scene's cells at points in the fluid, as the cells start or in a saved state. At each point a "
+      "probe sphere that carries no load and has the fluid's viscosity (so it does not disturb the flow) takes the "
+      "flow on its grid, near-singularly close to a cell. A Stokes velocity's mean over a sphere is u + r^2/6 lap u, "
+      "so the means over radii R and R/2 give the velocity at the point and its Laplacian; the mean over radius R is "
+      "Faxen's velocity of a free rigid sphere of radius R there (without the disturbance it would make itself). "
+      "One rank.",
+      "Columns: x,y,z, the velocity ux,uy,uz, its sphere mean mean_ux,mean_uy,mean_uz and its Laplacian "
+      "lap_ux,lap_uy,lap_uz (units: R, 1/shear rate); with --cell-velocities: cell, its centroid x,y,z and velocity "
+      "vx,vy,vz.");
+  cl->add_option("SCENE", scene_path, "the scene (TOML)")->required();
+  cl->add_option("--state", state,
+                 "a checkpoint of the scene's cells (bics run's checkpoint-*.h5, bics pair's state-W<W>.h5), "
+                 "resampled to the scene's p (default: the scene's start)")
+      ->type_name("FILE");
+  cl->add_option_function<std::string>(
+        "--at", [&](const std::string& v) { centers.push_back(parse_point("--at", v)); }, "a point (repeatable)")
+      ->type_name("x,y,z")
+      ->check(point3())
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->trigger_on_parse();
+  cl->add_option_function<std::string>(
+        "--line",
+        [&](const std::string& v) {
+          const auto l = parse_line(v);
+          centers.insert(centers.end(), l.begin(), l.end());
+        },
+        "N points from A to B, e.g. 0,0,4:0,0,6:21 (repeatable)")
+      ->type_name("A:B:N")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->trigger_on_parse();
+  cl->add_option("--radius", radius,
+                 "the probe spheres' radius (default 1, a cell's); each sphere must lie between the walls and clear "
+                 "of every cell")
+      ->type_name("R")
+      ->check(number_in(0, 1e6, true));
+  cl->add_option("--cells", cells,
+                 "the flow of these cells only (numbered from 1), the others left out: e.g. --cells 1 for the flow "
+                 "one cell of a pair makes where the other is; with --cell-velocities the cells that carry their "
+                 "loads (none: no loads at all)")
+      ->type_name("I,J,...|none");
+  cl->add_option("-o,--output", out_file, "write the CSV there (whole or not at all) instead of stdout")
+      ->type_name("FILE");
+  cl->add_flag("--cell-velocities", cell_velocities,
+               "every cell's centroid velocity instead (no points): with --cells, only those cells carry their loads "
+               "and the others stay in the fluid unloaded. For fixed shapes a cell's velocity is linear in the "
+               "loads, V[all] = V[cells 1] + V[cells 2] - V[none], so this splits a cell's motion into its own "
+               "membrane's part and its neighbours'");
+  if (!cl.parse(args)) return 0;
+  radius_given = cl.given("--radius");
+  if (cells == "none")
+    no_loads = true;
+  else if (!cells.empty()) {
+    std::stringstream ss(cells);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      const double k = parse_number("--cells", item);
+      require(k >= 1 && k == std::floor(k), "--cells takes cell numbers from 1 on such as 1,3 (got '" + item + "')");
+      keep.push_back(int(k));
+    }
+    require(!keep.empty(), "--cells needs at least one cell number");
   }
-  require(!scene_path.empty(), probe_usage);
   if (cell_velocities)
     require(centers.empty() && !radius_given,
             "bics probe: --cell-velocities gives the cells' velocities, not the flow at points; leave out --at, --line "

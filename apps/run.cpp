@@ -1,16 +1,8 @@
-// bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT] [--max-steps N] [PETSc options]
-//
-// Runs a scene and writes into DIR (default out/<scene name>):
-//   diagnostics.csv   time series, one row per output time (columns: docs/user-guide.md)
-//   summary.json      resolved parameters, final per-cell diagnostics, timing by stage, version
-//   run.h5, run.xmf   cell surfaces (quadrilateral meshes) every output.surfaces_every, for ParaView
-//   checkpoint-*.h5   the newest two checkpoints ([output] checkpoints_kept); --resume continues from the newest
-// A finished run (summary.json present) is never overwritten without --overwrite; an unfinished
-// one is continued with --resume. --max-steps N stops after N steps with a checkpoint (for batch
-// systems with wall-time limits). --from CHECKPOINT starts a new run (into DIR) from the shapes and
-// time of a checkpoint of another run, resampled to the scene's p (padded exactly when it is
-// higher, truncated when lower) and with that run's initial volumes and areas as reference: to
-// continue at another resolution or time step. Nothing is written before the scene has been validated.
+// bics run SCENE: a scene's run, with its outputs and checkpoints (`bics run --help`, below, and
+// docs/user-guide.md say what it writes). A finished run (summary.json present) is never
+// overwritten without --overwrite; an unfinished one is continued with --resume; --from starts a
+// new run from another run's checkpoint, resampled to the scene's p (padded exactly when it is
+// higher, truncated when lower).
 #include <petscsys.h>
 
 #include <cctype>
@@ -34,8 +26,7 @@
 #include "bics/util/log.hpp"
 #include "bics/util/mpi.hpp"
 #include "bics/version.hpp"
-#include "commands.hpp"
-#include "parse.hpp"
+#include "cli.hpp"
 #include "paths.hpp"
 
 namespace bics::app {
@@ -218,46 +209,35 @@ int run(const Args& args) {
   bool overwrite = false, resume = false;
   long max_steps = -1;
   std::vector<std::string> allowed;  // --allow-changed: definition keys --from may change
-  const std::string usage =
-      "usage: bics run SCENE [-o DIR] [--overwrite | --resume | --from CHECKPOINT [--allow-changed KEY,...]] "
-      "[--max-steps N]";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-o" || a == "--output") {
-      require(i + 1 < args.size(), "-o needs a directory; " + usage);
-      out_dir = args[++i];
-    } else if (a == "--overwrite")
-      overwrite = true;
-    else if (a == "--from") {
-      require(i + 1 < args.size(), "--from needs a checkpoint file (checkpoint-*.h5 of another run); " + usage);
-      from = args[++i];
-    } else if (a == "--resume")
-      resume = true;
-    else if (a == "--allow-changed") {
-      require(i + 1 < args.size(), "--allow-changed needs keys such as cell.Ca or cell2.Ca,domain.gap; " + usage);
-      std::stringstream ss(args[++i]);
-      for (std::string k; std::getline(ss, k, ',');)
-        if (!k.empty()) allowed.push_back(k);
-    } else if (a == "--max-steps") {
-      require(i + 1 < args.size(), "--max-steps needs a number; " + usage);
-      const std::string& v = args[++i];
-      std::size_t n = 0;
-      try {
-        max_steps = std::stol(v, &n);
-      } catch (const std::exception&) {
-        n = 0;
-      }
-      require(n == v.size() && n > 0 && max_steps >= 1, "--max-steps takes a whole number >= 1 (got '" + v + "')");
-    } else if (a.rfind("--", 0) == 0)
-      throw Error("bics run: unknown option '" + a + "'; " + usage);
-    else if (a[0] == '-')
-      i += petsc_option(args, i, "bics run") - 1;
-    else if (scene_path.empty())
-      scene_path = a;
-    else
-      throw Error("bics run takes one scene (got '" + scene_path + "' and '" + a + "'); " + usage);
-  }
-  require(!scene_path.empty(), usage);
+  CommandLine cl("run",
+                 "Runs the scene SCENE (TOML, docs/user-guide.md) and writes into DIR: summary.json, "
+                 "diagnostics.csv, run.h5 + run.xmf (surfaces for ParaView) and checkpoints. Nothing is written "
+                 "before the scene and the paths have been checked.",
+                 "Cells are shared among MPI ranks: mpirun -n 2 bics run SCENE. PETSc options such as -log_view "
+                 "(time by stage) and -bics_ksp_monitor (GMRES residuals) follow the arguments; a single-dash option "
+                 "of no PETSc family is refused, and one that nothing used is an error.");
+  cl->add_option("SCENE", scene_path, "the scene (TOML)")->required();
+  cl->add_option("-o,--output", out_dir, "output directory (default out/<scene name>)")->type_name("DIR");
+  cl->add_flag("--overwrite", overwrite, "replace the outputs of an earlier run in DIR");
+  cl->add_flag("--resume", resume,
+               "continue from DIR's newest checkpoint that reads back whole (also on another number of ranks; a "
+               "later t_end continues a finished run). The scene must define the same run as the checkpoint says: "
+               "only numerics.t_end, dt, volume_correction, kernel_cache and [output] may change; any other "
+               "difference is refused, naming the key and both values");
+  cl->add_option("--from", from,
+                 "start a new run in DIR from another run's checkpoint FILE: its time, shapes (resampled to the "
+                 "scene's p) and reference volumes and areas; to go on at another resolution or time step. A "
+                 "changed domain or cell parameter is refused unless named in --allow-changed")
+      ->type_name("FILE");
+  cl->add_option("--allow-changed", allowed,
+                 "with --from: the definition keys that may change (cell.Ca: every cell's Ca; cell2.Ca: the second "
+                 "cell's; domain.gap); they are noted and kept in summary.json")
+      ->type_name("KEY,...")
+      ->delimiter(',');
+  cl->add_option("--max-steps", max_steps, "stop after N steps, with a checkpoint (--resume goes on)")
+      ->type_name("N")
+      ->check(whole_in(1, std::numeric_limits<long>::max()));
+  if (!cl.parse(args)) return 0;
   require(!(overwrite && resume), "--overwrite and --resume exclude each other: continue a run or start it anew");
   require(!(resume && !from.empty()),
           "--resume and --from exclude each other: --resume continues the run in -o DIR, --from starts a new one from "

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bics/util/error.hpp"
-#include "parse.hpp"
+#include "cli.hpp"
 
 namespace bics::app {
 
@@ -40,36 +40,24 @@ class AccuracyTable {
   bool csv_;
 };
 
-/// Options shared by the accuracy studies: --csv and --pmax P (in [lo, hi]); PETSc options
-/// (single dash) are left to PETSc.
+/// Options shared by the accuracy studies: --csv and --pmax P (in [lo, hi]).
 struct StudyOptions {
   bool csv = false;
   int pmax = 0;
 };
 
-inline StudyOptions parse_study_options(const std::vector<std::string>& args, const std::string& study, int pmax,
-                                        int lo, int hi) {
-  StudyOptions o{false, pmax};
-  const std::string usage = "usage: bics accuracy " + study + " [--csv] [--pmax P]";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--csv") {
-      o.csv = true;
-    } else if (args[i] == "--pmax") {
-      require(i + 1 < args.size(), "--pmax needs a value; " + usage);
-      try {
-        o.pmax = std::stoi(args[++i]);
-      } catch (const std::exception&) {
-        throw Error("--pmax takes a whole number, got '" + args[i] + "'; " + usage);
-      }
-    } else if (args[i].size() > 1 && args[i][0] == '-' && args[i][1] != '-') {
-      i += petsc_option(args, i, "bics accuracy " + study) - 1;
-    } else {
-      throw Error("bics accuracy " + study + ": unknown argument '" + args[i] + "'; " + usage);
-    }
-  }
-  require(o.pmax >= lo && o.pmax <= hi, "--pmax must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                            "] (got " + std::to_string(o.pmax) + ")");
-  return o;
+/// The command line of `bics accuracy STUDY` with the shared options (summary: what the study
+/// measures, for --help); false when --help was asked (printed).
+inline bool parse_study_options(const std::vector<std::string>& args, const std::string& study,
+                                const std::string& summary, int pmax, int lo, int hi, StudyOptions& o) {
+  o = StudyOptions{false, pmax};
+  CommandLine cl("accuracy " + study, summary);
+  cl->add_flag("--csv", o.csv, "machine-readable output: the columns case,quantity,param,value,error,seconds");
+  cl->add_option("--pmax", o.pmax, "the largest order p")
+      ->type_name("P")
+      ->capture_default_str()
+      ->check(whole_in(lo, hi));
+  return cl.parse(args);
 }
 
 /// Wall time of one call of work: the best of `batches` batches of at least 10 ms each.

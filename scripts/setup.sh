@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   petsc-dev libopenmpi-dev openmpi-bin
   libeigen3-dev libfftw3-dev libhdf5-openmpi-dev
-  catch2 libtomlplusplus-dev libbenchmark-dev nlohmann-json3-dev
+  catch2 libtomlplusplus-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
   python3 python3-matplotlib python3-h5py python3-numpy python3-pytest
 )
 

@@ -48,7 +48,7 @@ TOML
 scene 0.2 0.2 > a.toml
 
 # a single-dash argument that is no PETSc option is refused before anything is written
-refused 1 "unknown option '-O'.*-o" run a.toml -O outdir
+refused 1 "unknown option '-O'.*bics run --help" run a.toml -O outdir
 [ ! -e outdir ] && [ ! -e out ] || fail "-O wrote output"
 # a PETSc option that nothing used is an error (a misspelling)
 refused 1 "PETSc option -log_veiw was never used" check a.toml -log_veiw
@@ -65,7 +65,7 @@ refused 1 "kernel_cache = \"/proc/bics-cache.h5\": cannot create files in /proc"
 refused 1 "kernel_cache = \"/proc/bics-cache.h5\": cannot create files in /proc" run w.toml -o wout
 [ ! -e wout ] || fail "a refused kernel cache wrote output"
 # --max-steps 0
-refused 1 "--max-steps takes a whole number >= 1" run a.toml -o m0 --max-steps 0
+refused 1 "--max-steps: takes a whole number >= 1" run a.toml -o m0 --max-steps 0
 [ ! -e m0 ] || fail "--max-steps 0 wrote output"
 # bics pair with a bad option writes nothing
 refused 1 "dt" pair -o pairout --gaps 3 --dt -1

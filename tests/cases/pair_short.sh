@@ -54,7 +54,7 @@ case "$case" in
     rc=$?
     set -e
     [ $rc -eq 1 ] || fail "--load-upsample 9 exited with $rc, not 1"
-    grep -q "load-upsample must lie in \[1, 8\]" log || fail "the message names the option and its range"
+    grep -q "load-upsample: takes a whole number in \[1, 8\]" log || fail "the message names the option and its range"
     [ ! -e refused ] || fail "a refused command wrote refused/" ;;
   mean-rule)
     run --gaps 3 --t-max 0.5 --window 0.2 --rule mean
