@@ -87,6 +87,7 @@ add_library(bics_core
   src/solver/semi_implicit.cpp
   src/solver/probe.cpp
   src/diagnostics/relaxation.cpp
+  src/diagnostics/stationarity.cpp
   src/diagnostics/shape.cpp
   src/scene/scene.cpp
   src/scene/build.cpp

@@ -31,6 +31,7 @@
 #include <sstream>
 
 #include "bics/diagnostics/relaxation.hpp"
+#include "bics/diagnostics/stationarity.hpp"
 #include "bics/io/checkpoint.hpp"
 #include "bics/scene/build.hpp"
 #include "bics/surface/surface.hpp"
@@ -66,25 +67,7 @@ std::vector<double> parse_list(const std::string& key, const std::string& v) {
 // membrane buckles at the paper's Ca and its shape does not converge in p (docs/membrane.md).
 constexpr double kPaperBending = 2.4e-3;
 
-struct Point {
-  double t, dX, dZ;
-};
-// range and mean of dX and dZ over the orbit points with t in [t0, t1]
-struct Window {
-  double x_lo = INFINITY, x_hi = -INFINITY, z_lo = INFINITY, z_hi = -INFINITY, x_mean = 0.0, z_mean = 0.0;
-};
-Window window_stats(const std::vector<Point>& orbit, double t0, double t1) {
-  Window w;
-  int n = 0;
-  for (const Point& q : orbit)
-    if (q.t >= t0 - 1e-9 && q.t <= t1 + 1e-9) {
-      w.x_lo = std::min(w.x_lo, q.dX), w.x_hi = std::max(w.x_hi, q.dX), w.z_lo = std::min(w.z_lo, q.dZ),
-      w.z_hi = std::max(w.z_hi, q.dZ);
-      w.x_mean += q.dX, w.z_mean += q.dZ, ++n;
-    }
-  if (n > 0) w.x_mean /= n, w.z_mean /= n;
-  return w;
-}
+using Point = diagnostics::OrbitPoint;
 }  // namespace
 
 int pair(const Args& args) {
@@ -289,6 +272,8 @@ int pair(const Args& args) {
   if (wall_smooth.empty())
     wall_smooth = !box.empty() && scene::spectral_smooth_pays(box[0], box[1]) ? "spectral" : "table";
 
+  const diagnostics::WindowRule window_rule{
+      rule == "mean" ? diagnostics::WindowRule::Kind::mean : diagnostics::WindowRule::Kind::range, window, tol, dx_rel};
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
@@ -508,9 +493,9 @@ int pair(const Args& args) {
     };
     if (!continued) record();
     bool stationary = false;
-    Window last_window;      // --rule mean reports its means
-    double dz_error = -1.0;  // the reported dZ0's error bar (< 0: none yet)
-    double next = 0.1;       // the same sequence of output times as an uninterrupted run
+    diagnostics::WindowStats last_window{};  // --rule mean reports its means
+    double dz_error = -1.0;                  // the reported dZ0's error bar (< 0: none yet)
+    double next = 0.1;                       // the same sequence of output times as an uninterrupted run
     while (next < sim.time() + 1e-9) next += 0.1;
     while (sim.time() < t_max - 1e-9 && !stationary) {
       sim.step(next);
@@ -535,27 +520,9 @@ int pair(const Args& args) {
           dz_error = estimate.error;
           stationary = estimate.error <= accuracy * std::abs(estimate.value);
         }
-      } else if (sim.time() >= 2 * window) {
-        // stationary: over the last window dZ and dX stay within tol x window (a least-squares slope
-        // alone is also small at the turning point of an overshoot), and dX also within dx_rel of
-        // its size (or 1 % of tol x window): late in a run dZ grows by about 2 dX per strain unit
-        // while migration takes dX down exponentially, slowly at wide gaps, which the absolute
-        // bound alone takes for a fixed point
-        // (--rule range). A pair whose shapes oscillate (a limit cycle) never meets that; --rule
-        // mean compares the means over the last two windows instead and reports the last one's.
-        const Window last = window_stats(orbit, sim.time() - window, sim.time());
-        const double dX_ref = rule == "mean" ? last.x_mean : orbit.back().dX;
-        const double x_bound = dx_rel > 0 ? std::max(dx_rel * std::abs(dX_ref), 1e-2 * tol * window) : tol * window;
-        if (rule == "range") {
-          stationary = last.z_hi - last.z_lo < tol * window && last.x_hi - last.x_lo < std::min(x_bound, tol * window);
-          dz_error = last.z_hi - last.z_lo;
-        } else {
-          const Window prev = window_stats(orbit, sim.time() - 2 * window, sim.time() - window);
-          stationary = std::abs(last.z_mean - prev.z_mean) < tol * window &&
-                       std::abs(last.x_mean - prev.x_mean) < std::min(x_bound, tol * window);
-          dz_error = std::abs(last.z_mean - prev.z_mean);
-        }
-        last_window = last;
+      } else {
+        const diagnostics::WindowVerdict v = diagnostics::judge(window_rule, orbit);
+        if (v.judged) stationary = v.stationary, dz_error = v.dz_spread, last_window = v.last;
       }
       if (rank == 0 && (orbit.size() % 50 == 1 || orbit.size() == 11)) {
         // after the first strain unit and every 5: the rate of dZ over the last strain unit, the

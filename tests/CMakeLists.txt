@@ -37,6 +37,7 @@ add_executable(bics_tests
   scene/test_fuzz.cpp
   io/test_checkpoint.cpp
   diagnostics/test_relaxation.cpp
+  diagnostics/test_stationarity.cpp
 )
 target_include_directories(bics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bics_tests PRIVATE BICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
