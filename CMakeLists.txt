@@ -93,6 +93,7 @@ add_library(bics_core
   src/scene/build.cpp
   src/io/checkpoint.cpp
   src/io/surface_output.cpp
+  src/studies/pair_study.cpp
 )
 target_include_directories(bics_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)

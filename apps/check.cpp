@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "bics/io/paths.hpp"
 #include "bics/scene/scene.hpp"
 #include "bics/util/error.hpp"
 #include "cli.hpp"
-#include "paths.hpp"
 
 namespace bics::app {
 
@@ -27,8 +27,8 @@ int check(const Args& args) {
   const scene::Scene s = scene::load_scene(path);
   // the paths a run of it would write: its output directory (-o, or the default) and kernel cache
   if (out_dir.empty()) out_dir = "out/" + std::filesystem::path(path).stem().string();
-  check_output_directory(out_dir, "-o");
-  if (!s.numerics.kernel_cache.empty() && s.walls == scene::Walls::two) check_cache_file(s.numerics.kernel_cache);
+  io::check_output_directory(out_dir, "-o");
+  if (!s.numerics.kernel_cache.empty() && s.walls == scene::Walls::two) io::check_cache_file(s.numerics.kernel_cache);
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   if (rank == 0) std::printf("%sscene is valid\n", scene::describe(s).c_str());

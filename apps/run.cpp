@@ -18,6 +18,7 @@
 
 #include "bics/diagnostics/shape.hpp"
 #include "bics/io/checkpoint.hpp"
+#include "bics/io/paths.hpp"
 #include "bics/io/surface_output.hpp"
 #include "bics/scene/build.hpp"
 #include "bics/sh/coeffs.hpp"
@@ -27,7 +28,6 @@
 #include "bics/util/mpi.hpp"
 #include "bics/version.hpp"
 #include "cli.hpp"
-#include "paths.hpp"
 
 namespace bics::app {
 
@@ -283,8 +283,8 @@ int run(const Args& args) {
     }
   }
   if (out_dir.empty()) out_dir = "out/" + fs::path(scene_path).stem().string();
-  check_output_directory(out_dir, "-o");
-  if (!s.numerics.kernel_cache.empty() && s.walls == scene::Walls::two) check_cache_file(s.numerics.kernel_cache);
+  io::check_output_directory(out_dir, "-o");
+  if (!s.numerics.kernel_cache.empty() && s.walls == scene::Walls::two) io::check_cache_file(s.numerics.kernel_cache);
   const fs::path dir(out_dir);
   const bool finished = fs::exists(dir / "summary.json");
   const auto ckpts = checkpoints(dir);
@@ -583,7 +583,7 @@ int run(const Args& args) {
     nlohmann::ordered_json timing = nlohmann::ordered_json::object();
     for (const auto& [name, seconds] : log::times()) timing[name] = seconds;
     j["timing_seconds_rank0"] = timing;
-    write_file_atomically(dir / "summary.json", j.dump(2) + "\n", "is the disk full?");
+    io::write_file_atomically(dir / "summary.json", j.dump(2) + "\n", "is the disk full?");
     std::printf("finished: t = %.6g, %d steps, %.1f s; results in %s\n", sim.time(), sim.steps(), wall,
                 out_dir.c_str());
   }

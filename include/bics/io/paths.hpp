@@ -10,7 +10,7 @@
 
 #include "bics/util/error.hpp"
 
-namespace bics::app {
+namespace bics::io {
 
 namespace detail {
 // whether a file can be created in the existing directory d (tried, then removed: it also catches
@@ -80,4 +80,4 @@ inline void write_file_atomically(const std::filesystem::path& path, const std::
   std::filesystem::rename(tmp, path);
 }
 
-}  // namespace bics::app
+}  // namespace bics::io
