@@ -93,12 +93,13 @@ add_library(bics_core
   src/scene/build.cpp
   src/io/checkpoint.cpp
   src/io/surface_output.cpp
+  src/io/run_writer.cpp
   src/studies/pair_study.cpp
 )
 target_include_directories(bics_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(bics_core PUBLIC Eigen3::Eigen PkgConfig::PETSC PkgConfig::FFTW
-                      PkgConfig::HDF5 MPI::MPI_CXX PRIVATE PkgConfig::TOMLPP bics_warnings)
+                      PkgConfig::HDF5 MPI::MPI_CXX PRIVATE PkgConfig::TOMLPP nlohmann_json::nlohmann_json bics_warnings)
 # the pair sums vectorize across sources (include/bics/util/simd.hpp)
 target_compile_options(bics_core PRIVATE -fopenmp-simd -fno-math-errno)
 

@@ -5,28 +5,21 @@
 // higher, truncated when lower).
 #include <petscsys.h>
 
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
-#include <nlohmann/json.hpp>
-
-#include "bics/diagnostics/shape.hpp"
 #include "bics/io/checkpoint.hpp"
 #include "bics/io/paths.hpp"
-#include "bics/io/surface_output.hpp"
+#include "bics/io/run_writer.hpp"
 #include "bics/scene/build.hpp"
 #include "bics/sh/coeffs.hpp"
 #include "bics/surface/closest_point.hpp"
 #include "bics/util/error.hpp"
 #include "bics/util/log.hpp"
 #include "bics/util/mpi.hpp"
-#include "bics/version.hpp"
 #include "cli.hpp"
 
 namespace bics::app {
@@ -35,170 +28,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CellRow {
-  double x, y, z, D, angle, dV, dA, Sxx, Sxz;
-};
-constexpr int kRowFields = 9;
-
-// Diagnostics of this rank's cells gathered on every rank, in global order.
-std::vector<CellRow> gather_rows(const std::vector<CellRow>& local, MPI_Comm comm) {
-  const std::vector<double> all =
-      mpi::allgather(reinterpret_cast<const double*>(local.data()), int(local.size() * kRowFields), comm);
-  std::vector<CellRow> out(all.size() / kRowFields);
-  std::copy(all.begin(), all.end(), reinterpret_cast<double*>(out.data()));
-  return out;
-}
-
-// the stresslet columns: cells without viscosity contrast, where it is the membrane load's moment
-bool has_stresslets(const scene::Scene& s) {
-  bool st = true;
-  for (const auto& c : s.cells) st = st && c.model != scene::Model::rigid && c.viscosity_ratio == 1.0;
-  return st;
-}
-
-// The units of the outputs: R, 1/shear_rate, shear_rate R and mu shear_rate R^3 (the stresslet),
-// or with [output] units = "physical" um, s, um/s and Pa um^3, named in the columns' suffixes.
-struct OutputUnits {
-  double length = 1, time = 1, velocity = 1, stresslet = 1;
-  std::string l, t, v, s;  // column suffixes ("" in reduced units)
-  explicit OutputUnits(const scene::Scene& sc) {
-    if (sc.output.units != scene::OutputUnits::physical) return;
-    const double R = sc.units.radius_um, rate = sc.units.shear_rate_per_s, mu = sc.units.viscosity_mPas * 1e-3;
-    length = R, time = 1.0 / rate, velocity = R * rate, stresslet = mu * rate * R * R * R;
-    l = "_um", t = "_s", v = "_um_per_s", s = "_Pa_um3";
-  }
-};
-
-std::string csv_header(const scene::Scene& s) {
-  const OutputUnits u(s);
-  const std::size_t ncells = s.cells.size();
-  std::string h = "t" + u.t + ",step,dt" + u.t + ",gmres_iterations";
-  for (std::size_t i = 1; i <= ncells; ++i) {
-    const std::string c = ",cell" + std::to_string(i) + "_";
-    h += c + "x" + u.l + c + "y" + u.l + c + "z" + u.l + c + "vx" + u.v + c + "vy" + u.v + c + "vz" + u.v + c + "D" +
-         c + "angle" + c + "volume_error" + c + "area_error";
-  }
-  if (has_stresslets(s))
-    for (std::size_t i = 1; i <= ncells; ++i)
-      h += ",cell" + std::to_string(i) + "_Sxx" + u.s + ",cell" + std::to_string(i) + "_Sxz" + u.s;
-  if (ncells == 2) h += ",dX" + u.l + ",dY" + u.l + ",dZ" + u.l + ",gap" + u.l;
-  return h;
-}
-
-// The header and rows of diagnostics.csv up to time t (a resumed run's checkpoint): the header must
-// be this scene's, every row whole. Only the last line may be cut short (a run killed while writing
-// it, after its last checkpoint); it is dropped.
-std::vector<std::string> rows_until(const fs::path& csv, double t, const std::string& header) {  // t in the csv's unit
-  std::ifstream in(csv);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  const std::string fix = "; restore it from a copy, or start the run anew with --overwrite";
-  require(!lines.empty() && lines[0] == header, csv.string() + " does not begin with this scene's header" + fix);
-  const auto fields = std::count(header.begin(), header.end(), ',');
-  std::vector<std::string> keep = {lines[0]};
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const std::string& l = lines[i];
-    char* end = nullptr;
-    const double ti = std::strtod(l.c_str(), &end);
-    const bool whole =
-        std::count(l.begin(), l.end(), ',') == fields && end != l.c_str() && *end == ',' && std::isfinite(ti);
-    if (!whole) {
-      require(i + 1 == lines.size(),
-              csv.string() + ":" + std::to_string(i + 1) + " is damaged (not a whole row)" + fix);
-      break;
-    }
-    if (ti > t + 1e-12 * std::max(1.0, std::abs(t))) break;
-    keep.push_back(l);
-  }
-  require(keep.size() > 1, csv.string() + " holds no row up to the checkpoint's t = " + std::to_string(t) + fix);
-  return keep;
-}
-
-// The resolved scene as JSON fields: the run's definition (scene::definition, "cell2.Ca" as
-// cells[1].Ca, numbers and lists typed) and the keys that may change on resume.
-nlohmann::ordered_json resolved_json(const scene::Scene& s,
-                                     const std::vector<std::pair<std::string, std::string>>& def) {
-  auto value = [](const std::string& key, const std::string& v) -> nlohmann::ordered_json {
-    if (v == "true" || v == "false") return v == "true";
-    for (const char* k : {"numerics.p", "numerics.upsample", "numerics.load_upsample", "numerics.wall_order",
-                          "numerics.precondition_every"})
-      if (key == k) return std::stol(v);
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (!v.empty() && end == v.c_str() + v.size()) return d;
-    if (v.size() > 1 && v.front() == '[' && v.back() == ']') {
-      nlohmann::ordered_json a = nlohmann::ordered_json::array();
-      std::stringstream ss(v.substr(1, v.size() - 2));
-      for (std::string x; std::getline(ss, x, ',');) a.push_back(std::strtod(x.c_str(), nullptr));
-      return a;
-    }
-    return v;
-  };
-  nlohmann::ordered_json r;
-  for (const auto& [key, v] : def) {
-    const auto dot = key.find('.');
-    if (dot == std::string::npos) continue;  // "cells": the count, the length of r["cells"]
-    const std::string head = key.substr(0, dot), tail = key.substr(dot + 1);
-    if (head.rfind("cell", 0) == 0 && head.size() > 4 && std::isdigit(static_cast<unsigned char>(head[4]))) {
-      const std::size_t i = std::stoul(head.substr(4)) - 1;
-      while (r["cells"].size() <= i) r["cells"].push_back(nlohmann::ordered_json::object());
-      r["cells"][i][tail] = value(key, v);
-    } else {
-      r[head][tail] = value(key, v);
-    }
-  }
-  r["numerics"]["dt"] = s.numerics.dt;
-  r["numerics"]["t_end"] = s.numerics.t_end;
-  r["numerics"]["volume_correction"] = s.numerics.volume_correction;
-  if (!s.numerics.kernel_cache.empty()) r["numerics"]["kernel_cache"] = s.numerics.kernel_cache;
-  if (s.walls == scene::Walls::two && s.lateral == scene::Lateral::periodic) {
-    r["numerics"]["wall_smooth"] = scene::name(s.numerics.wall_smooth);
-    if (s.numerics.wall_smooth == scene::WallSmooth::spectral) r["numerics"]["pair_cutoff"] = s.numerics.pair_cutoff;
-  }
-  r["output"] = {{"every", s.output.every},
-                 {"checkpoint_every", s.output.checkpoint_every},
-                 {"checkpoints_kept", s.output.checkpoints_kept},
-                 {"surfaces", s.output.surfaces},
-                 {"surfaces_every", s.output.surfaces_every}};
-  return r;
-}
-
-// The units of every number in the outputs, and their SI values for a scene in physical units.
-nlohmann::ordered_json units_json(const scene::Scene& s) {
-  nlohmann::ordered_json u = {{"length", "R (equivalent-sphere radius)"},
-                              {"time", "1/shear_rate"},
-                              {"velocity", "shear_rate R"},
-                              {"stress", "mu shear_rate (mu: the suspending fluid's viscosity)"}};
-  if (s.units.system == scene::UnitSystem::physical) {
-    const double R = s.units.radius_um * 1e-6, rate = s.units.shear_rate_per_s, mu = s.units.viscosity_mPas * 1e-3;
-    u["SI"] = {{"R_m", R},
-               {"time_s", 1.0 / rate},
-               {"velocity_m_per_s", rate * R},
-               {"stress_Pa", mu * rate},
-               {"tension_N_per_m", mu * rate * R}};
-  }
-  u["diagnostics_and_surfaces"] = s.output.units == scene::OutputUnits::physical
-                                      ? "um, s, um/s, Pa um^3 (the columns' suffixes name them)"
-                                      : "R, 1/shear_rate, shear_rate R, mu shear_rate R^3";
-  return u;
-}
-
 // --from starts a new run from another run's state: its numerics may differ, and its cells'
 // initial centers and axes are replaced by the state
 bool from_may_change(const std::string& k) {
   return k.rfind("numerics.", 0) == 0 ||
          (k.rfind("cell", 0) == 0 && (k.find(".center") != std::string::npos || k.find(".axis") != std::string::npos));
-}
-
-std::vector<fs::path> checkpoints(const fs::path& dir) {
-  std::vector<fs::path> out;
-  if (!fs::exists(dir)) return out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("checkpoint-", 0) == 0 && e.path().extension() == ".h5") out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 }  // namespace
@@ -287,7 +121,7 @@ int run(const Args& args) {
   if (!s.numerics.kernel_cache.empty() && s.walls == scene::Walls::two) io::check_cache_file(s.numerics.kernel_cache);
   const fs::path dir(out_dir);
   const bool finished = fs::exists(dir / "summary.json");
-  const auto ckpts = checkpoints(dir);
+  const auto ckpts = io::list_checkpoints(dir);
   if (resume) require(!ckpts.empty(), "--resume: " + out_dir + " holds no checkpoint to continue from");
   // --resume: the newest checkpoint that reads back whole (a damaged one is passed over, and said
   // so), and the scene must define the same run
@@ -329,7 +163,7 @@ int run(const Args& args) {
   // --resume: the diagnostics rows up to the checkpoint's time, checked before anything is written
   const fs::path csv = dir / "diagnostics.csv";
   std::vector<std::string> keep;
-  if (resume && fs::exists(csv)) keep = rows_until(csv, resumed.time * OutputUnits(s).time, csv_header(s));
+  if (resume && fs::exists(csv)) keep = io::diagnostics_rows_until(csv, resumed.time * io::output_time_unit(s), s);
   if (!from.empty())
     require(fs::weakly_canonical(fs::absolute(from).parent_path()) != fs::weakly_canonical(fs::absolute(dir)),
             "--from: the checkpoint lies in the output directory " + out_dir +
@@ -351,7 +185,6 @@ int run(const Args& args) {
   sim_options.first_cell = rm.first;
   solver::Simulation sim(*rm.model, rm.initial, sim_options, rm.linear.get());
   const int p = s.numerics.p;
-  const std::size_t ncells = s.cells.size();
   // --resume: this run's newest checkpoint, at the scene's p; --from: another run's, resampled to
   // it. Fixed steps go on with the scene's dt (a run that went unstable is resumed with a smaller
   // one); the adaptive stepper resumes with the step it had reached
@@ -384,116 +217,10 @@ int run(const Args& args) {
     // on --resume a checkpoint of another order is refused by restore (run.h5's mesh is fixed)
     io::restore(sim, c, rm.first, int(rm.initial.size()), dt, resume ? -1 : p);
   }
-  if (rank == 0) {
-    fs::create_directories(dir);
-    if (overwrite) {
-      fs::remove(dir / "summary.json");
-      fs::remove(dir / "diagnostics.csv");
-      fs::remove(dir / "run.h5");
-      fs::remove(dir / "run.xmf");
-      for (const auto& c : ckpts) fs::remove(c);
-    }
-  }
-  MPI_Barrier(comm);
-
-  const bool stresslets = has_stresslets(s);
-  // CSV: header, or on resume the rows up to the checkpoint's time (written to a temporary file
-  // renamed into place, so that an interruption loses nothing)
-  std::ofstream out;
-  if (rank == 0) {
-    const fs::path tmp = dir / "diagnostics.csv.tmp";
-    out.open(tmp, std::ios::trunc);
-    require(bool(out), "cannot write " + tmp.string() + "; check that the output directory is writable");
-    out.precision(12);
-    if (keep.empty()) out << csv_header(s) << "\n";
-    for (const auto& l : keep) out << l << "\n";
-    out.close();
-    fs::rename(tmp, csv);
-    out.open(csv, std::ios::app);
-    out.precision(12);
-  }
-
-  sh::ShTransform tp(p);
-  // with_stress: also the stresslets (membrane loads); the rows taken before a step only give positions
-  auto local_rows = [&](bool with_stress = true) {
-    std::vector<CellRow> rows;
-    const bool st = stresslets && with_stress;
-    const std::vector<sh::ShVector> f = st ? rm.model->loads(sim.shapes()) : std::vector<sh::ShVector>{};
-    for (std::size_t i = 0; i < sim.shapes().size(); ++i) {
-      const surface::Surface sf(tp, sim.shapes()[i]);
-      const Eigen::Vector3d c = sf.centroid();
-      const auto td = diagnostics::taylor_deformation(sf);
-      Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-      if (st) S = diagnostics::stresslet(sf, tp.synthesize(f[i]));
-      rows.push_back({c.x(), c.y(), c.z(), td.D, td.angle, sim.drift()[i].volume_error, sim.drift()[i].area_error,
-                      S(0, 0), S(0, 2)});
-    }
-    return gather_rows(rows, comm);
-  };
-  // GMRES iterations of the last step: the velocity solve's, or the semi-implicit step's
-  auto gmres_iterations = [&] {
-    return sim.semi_implicit() ? sim.semi_implicit()->last_iterations() : rm.model->last_iterations();
-  };
-  const OutputUnits ou(s);
-  auto write_row = [&](const std::vector<CellRow>& now, const std::vector<CellRow>& before, double dt_last) {
-    // two cells: the smallest distance between their surfaces (nearest images in a periodic box)
-    double gap = 0.0;
-    if (ncells == 2) {
-      const std::vector<sh::ShVector> both = io::gather_shapes(sim.shapes(), p, comm);
-      if (rank == 0) {
-        Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // moves cell 1 to its image nearest cell 2
-        if (s.lateral == scene::Lateral::periodic)
-          shift = {0.0, s.box_y * std::round((now[1].y - now[0].y) / s.box_y),
-                   s.box_z * std::round((now[1].z - now[0].z) / s.box_z)};
-        gap = surface::min_signed_distance(both[0], both[1], 2 * p, shift);
-      }
-    }
-    if (rank != 0) return;
-    const double L = ou.length, T = ou.time, V = ou.velocity;
-    out << sim.time() * T << "," << sim.steps() << "," << dt_last * T << "," << gmres_iterations();
-    for (std::size_t i = 0; i < now.size(); ++i) {
-      const CellRow& r = now[i];
-      const double h = dt_last > 0 ? dt_last : 1.0;
-      const double vx = before.empty() ? 0.0 : (r.x - before[i].x) / h,
-                   vy = before.empty() ? 0.0 : (r.y - before[i].y) / h,
-                   vz = before.empty() ? 0.0 : (r.z - before[i].z) / h;
-      out << "," << r.x * L << "," << r.y * L << "," << r.z * L << "," << vx * V << "," << vy * V << "," << vz * V
-          << "," << r.D << "," << r.angle << "," << r.dV << "," << r.dA;
-    }
-    if (stresslets)
-      for (const CellRow& r : now) out << "," << r.Sxx * ou.stresslet << "," << r.Sxz * ou.stresslet;
-    if (now.size() == 2) {
-      // the minimum image in a periodic box
-      double dy = now[1].y - now[0].y, dz = now[1].z - now[0].z;
-      if (s.lateral == scene::Lateral::periodic)
-        dy -= s.box_y * std::round(dy / s.box_y), dz -= s.box_z * std::round(dz / s.box_z);
-      out << "," << 0.5 * (now[1].x - now[0].x) * L << "," << dy * L << "," << dz * L << "," << gap * L;
-    }
-    out << "\n";
-    out.flush();
-  };
+  io::RunWriter writer(s, definition, dir, sim, *rm.model, comm);
+  writer.open(overwrite, resume, keep, ckpts);
   auto write_checkpoint = [&]() {
-    const double wall = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    io::Checkpoint c = io::snapshot(sim, p, comm, wall);
-    c.definition = definition;
-    if (rank != 0) return;
-    char name[64];
-    std::snprintf(name, sizeof name, "checkpoint-%09d.h5", sim.steps());
-    io::write_checkpoint((dir / name).string(), c);
-    auto list = checkpoints(dir);
-    const std::size_t kept = std::size_t(s.output.checkpoints_kept);
-    while (kept > 0 && list.size() > kept) fs::remove(list.front()), list.erase(list.begin());
-  };
-
-  std::unique_ptr<io::SurfaceWriter> surfaces;
-  if (s.output.surfaces && rank == 0)
-    surfaces = std::make_unique<io::SurfaceWriter>(dir.string(), p, resume ? sim.time() * ou.time : -1.0,
-                                                   ou.l.empty() ? "R (equivalent-sphere radius)" : "um",
-                                                   ou.t.empty() ? "1/shear_rate" : "s", ou.length, ou.time);
-  auto write_surfaces = [&]() {
-    if (!s.output.surfaces) return;
-    const std::vector<sh::ShVector> all = io::gather_shapes(sim.shapes(), p, comm);
-    if (rank == 0) surfaces->write(sim.time(), sim.steps(), all);
+    writer.write_checkpoint(wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   };
 
   if (rank == 0) {
@@ -502,8 +229,8 @@ int run(const Args& args) {
     for (const auto& c : changed) std::printf("note: --from with a changed definition: %s\n", c.c_str());
     std::fflush(stdout);  // the resolved scene survives an interrupted run whose output is redirected
   }
-  if (!resume) write_row(local_rows(), {}, 0.0);
-  if (!resume) write_surfaces();
+  if (!resume) writer.write_row(writer.rows(), {}, 0.0);
+  if (!resume) writer.write_surfaces();
   setup_stage.reset();
   const PetscLogStage stepping = log::stage("TimeStepping"), output = log::stage("Output");
   const double t_end = s.numerics.t_end, every = s.output.every, ck_every = s.output.checkpoint_every;
@@ -519,7 +246,7 @@ int run(const Args& args) {
   while (!at_end()) {
     const double until = std::min({next_out, next_ck, next_sf, t_end});
     const bool lands = sim.time() + sim.next_dt() >= until - 1e-9 * sim.next_dt();
-    const std::vector<CellRow> before = lands ? local_rows(false) : std::vector<CellRow>{};
+    const std::vector<io::CellRow> before = lands ? writer.rows(false) : std::vector<io::CellRow>{};
     {
       log::StageScope in_stepping(stepping);
       sim.step(until);
@@ -529,18 +256,18 @@ int run(const Args& args) {
     ++steps_here;
     log::StageScope in_output(output);
     if (sim.time() >= next_out - 1e-9 * sim.last_dt() || at_end()) {
-      write_row(local_rows(), before.empty() ? local_rows(false) : before, sim.last_dt());
+      writer.write_row(writer.rows(), before.empty() ? writer.rows(false) : before, sim.last_dt());
       next_out += every;
       if (rank == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_end - sim.time());
         std::fprintf(stderr, "t = %.10g / %.10g  step %d  dt %.2e  GMRES %d  elapsed %.1f s  left ~%.0f s\n",
-                     sim.time(), t_end, sim.steps(), sim.last_dt(), gmres_iterations(), el, left);
+                     sim.time(), t_end, sim.steps(), sim.last_dt(), writer.gmres_iterations(), el, left);
       }
     }
     if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (at_end() && s.output.surfaces)) {
       if (sim.time() >= next_sf - 1e-9 * sim.last_dt()) next_sf += sf_every;
-      write_surfaces();
+      writer.write_surfaces();
     }
     if (sim.time() >= next_ck - 1e-9 * sim.last_dt()) {
       write_checkpoint();
@@ -560,30 +287,8 @@ int run(const Args& args) {
                   sim.time(), scene_path.c_str(), out_dir.c_str());
     return 0;
   }
-  const std::vector<CellRow> final_rows = local_rows();
+  writer.write_summary(scene_path, from, changed, wall_total);
   if (rank == 0) {
-    // written whole or not at all: its presence marks a finished run
-    nlohmann::ordered_json j;
-    j["bics_version"] = bics::version;
-    j["scene"] = scene_path;
-    if (!from.empty()) j["from"] = from;
-    if (!changed.empty()) j["allowed_changes"] = changed;
-    j["resolved"] = resolved_json(s, definition);
-    j["units"] = units_json(s);
-    j["description"] = scene::describe(s);
-    j["t_end"] = sim.time();
-    j["steps"] = sim.steps();
-    j["wall_seconds"] = wall_total;
-    for (const CellRow& r : final_rows)
-      j["cells"].push_back({{"centroid", {r.x, r.y, r.z}},
-                            {"D", r.D},
-                            {"angle", r.angle},
-                            {"volume_error", r.dV},
-                            {"area_error", r.dA}});
-    nlohmann::ordered_json timing = nlohmann::ordered_json::object();
-    for (const auto& [name, seconds] : log::times()) timing[name] = seconds;
-    j["timing_seconds_rank0"] = timing;
-    io::write_file_atomically(dir / "summary.json", j.dump(2) + "\n", "is the disk full?");
     std::printf("finished: t = %.6g, %d steps, %.1f s; results in %s\n", sim.time(), sim.steps(), wall,
                 out_dir.c_str());
   }
