@@ -196,8 +196,6 @@ int probe(const Args& args) {
     return 0;
   }
   // every probe sphere in the fluid: between the walls, and clear of every cell kept
-  const double Ly = s.lateral == scene::Lateral::periodic ? s.box_y : 0.0,
-               Lz = s.lateral == scene::Lateral::periodic ? s.box_z : 0.0;
   const sh::ShTransform tr(p);
   std::vector<kernels::Points> surf;
   for (const auto& xi : x) surf.push_back(quadrature::to_points(surface::Surface(tr, xi).position()));
@@ -217,7 +215,7 @@ int probe(const Args& args) {
       double dmin = INFINITY;
       for (Eigen::Index j = 0; j < surf[i].rows(); ++j) {
         Eigen::Vector3d d = surf[i].row(j).transpose() - c;
-        if (Ly > 0) d[1] -= Ly * std::round(d[1] / Ly), d[2] -= Lz * std::round(d[2] / Lz);
+        d -= scene::nearest_lattice_vector(s, d);
         dmin = std::min(dmin, d.norm());
       }
       require(dmin > radius, "probe at " + point_str(c) + ": its sphere of radius " + num(radius) + " reaches cell " +

@@ -273,10 +273,8 @@ void RunWriter::write_row(const std::vector<CellRow>& now, const std::vector<Cel
   if (now.size() == 2) {
     const std::vector<sh::ShVector> both = gather_shapes(sim_.shapes(), p, comm_);
     if (rank_ == 0) {
-      Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // moves cell 1 to its image nearest cell 2
-      if (s.lateral == scene::Lateral::periodic)
-        shift = {0.0, s.box_y * std::round((now[1].y - now[0].y) / s.box_y),
-                 s.box_z * std::round((now[1].z - now[0].z) / s.box_z)};
+      // moves cell 1 to its image nearest cell 2
+      const Eigen::Vector3d shift = scene::nearest_lattice_vector(s, {0.0, now[1].y - now[0].y, now[1].z - now[0].z});
       gap = surface::min_signed_distance(both[0], both[1], 2 * p, shift);
     }
   }
@@ -298,9 +296,9 @@ void RunWriter::write_row(const std::vector<CellRow>& now, const std::vector<Cel
     for (const CellRow& r : now) out << "," << r.Sxx * ou.stresslet << "," << r.Sxz * ou.stresslet;
   if (now.size() == 2) {
     // the minimum image in a periodic box
-    double dy = now[1].y - now[0].y, dz = now[1].z - now[0].z;
-    if (s.lateral == scene::Lateral::periodic)
-      dy -= s.box_y * std::round(dy / s.box_y), dz -= s.box_z * std::round(dz / s.box_z);
+    const Eigen::Vector3d d(0.0, now[1].y - now[0].y, now[1].z - now[0].z);
+    const Eigen::Vector3d m = d - scene::nearest_lattice_vector(s, d);
+    const double dy = m.y(), dz = m.z();
     out << "," << 0.5 * (now[1].x - now[0].x) * L << "," << dy * L << "," << dz * L << "," << gap * L;
   }
   out << "\n";

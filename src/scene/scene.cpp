@@ -300,11 +300,7 @@ void validate_geometry(const Scene& s) {
   // periodic box cell i is first moved by the lattice vector that brings it nearest to cell j
   for (std::size_t i = 0; i < shapes.size(); ++i)
     for (std::size_t j = 0; j < shapes.size(); ++j) {
-      Eigen::Vector3d shift = Eigen::Vector3d::Zero();
-      if (s.lateral == Lateral::periodic) {
-        const Eigen::Vector3d d = s.cells[i].center - s.cells[j].center;
-        shift = {0.0, s.box_y * std::round(d.y() / s.box_y), s.box_z * std::round(d.z() / s.box_z)};
-      }
+      const Eigen::Vector3d shift = nearest_lattice_vector(s, s.cells[i].center - s.cells[j].center);
       const Eigen::AlignedBox3d bi(boxes[i].min() - shift, boxes[i].max() - shift);
       if (i == j) continue;
       // the grid points' box misses the surface's extent (no grid point at the poles) by up to

@@ -159,7 +159,6 @@ bool PairStudy::run_gap(double W, long& steps_here) {
   const double window = o.window_rule.window, volume_correction = o.volume_correction;
   const long max_steps = o.max_steps;
   const int p = o.p, rank = rank_;
-  const std::vector<double>& box = o.box;
   const diagnostics::WindowRule& window_rule = o.window_rule;
   MPI_Comm comm = comm_;
   auto write_table = [this] { this->write_table(); };
@@ -237,8 +236,8 @@ bool PairStudy::run_gap(double W, long& steps_here) {
   // a row: t, dX, dZ and the larger of the two cells' |dV/V0| and |dA/A0| (the conservation check)
   auto record = [&]() {
     const std::vector<double> c = centroids();
-    double dz = c[5] - c[2];
-    if (!box.empty()) dz -= box[1] * std::round(dz / box[1]);
+    const Eigen::Vector3d sep(0.0, c[4] - c[1], c[5] - c[2]);
+    const double dz = (sep - scene::nearest_lattice_vector(s, sep)).z();
     orbit.push_back({sim.time(), 0.5 * (c[3] - c[0]), dz});
     feed(orbit.back());
     std::vector<double> local;

@@ -4,6 +4,7 @@
 // saying how to fix it (docs/user-guide.md lists every key).
 #include <Eigen/Core>
 
+#include <cmath>
 #include <string>
 #include <vector>
 #include "bics/scene/enums.hpp"
@@ -107,6 +108,13 @@ std::vector<std::pair<std::string, std::string>> definition(const Scene& s);
 /// numerics.wall_smooth = "auto" in a periodic box between two walls: the spectral smooth part
 /// where it pays, in boxes whose shorter side is 12 R or more (its setup grows as the box shrinks).
 inline bool spectral_smooth_pays(double box_y, double box_z) { return box_y >= 12.0 && box_z >= 12.0; }
+
+/// The lattice vector of the scene's periodic box nearest d (zero without a box): d minus it is
+/// the minimum image of a separation d, and a point moved by minus it comes nearest its partner.
+inline Eigen::Vector3d nearest_lattice_vector(const Scene& s, const Eigen::Vector3d& d) {
+  if (s.lateral != Lateral::periodic) return Eigen::Vector3d::Zero();
+  return {0.0, s.box_y * std::round(d.y() / s.box_y), s.box_z * std::round(d.z() / s.box_z)};
+}
 
 /// The initial (stress-free reference) shape of a cell at order p: its model's reference shape,
 /// symmetry axis turned to `axis`, centroid at `center`.
