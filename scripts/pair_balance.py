@@ -39,8 +39,10 @@ import os
 import subprocess
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import bics as bics_py  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -59,16 +61,7 @@ def velocities(bics, scene, state, cells):
 
 def shifted(state, cell, shift, path):
     """a copy of the checkpoint with one cell (0-based) moved by the vector shift, its shape unchanged"""
-    with h5py.File(state, "r") as f:
-        data = {k: f[k][:] for k in f.keys()}
-    p = int(data["header"][4])
-    nlm = (p + 1) * (p + 2) // 2
-    # the (0, 0) coefficients of the cell's coordinates, real parts: orthonormal Y00 = 1/sqrt(4 pi)
-    for k in range(3):
-        data["coefficients"][(cell * 3 + k) * nlm * 2] += shift[k] * np.sqrt(4.0 * np.pi)
-    with h5py.File(path, "w") as f:
-        for k, v in data.items():
-            f.create_dataset(k, data=v)
+    bics_py.write_checkpoint(path, bics_py.moved(bics_py.read_checkpoint(state), cell, shift))
 
 
 def balance(bics, scene, state, work):
@@ -92,8 +85,7 @@ def split(bics, scene, state, work):
     if len(gaps) != 1:
         sys.exit(f"pair_balance: {scene} does not give one gap (walls = \"two\", gap = W)")
     W = float(gaps[0])
-    with h5py.File(state, "r") as f:
-        t = float(f["header"][0])
+    t = bics_py.read_checkpoint(state).time
     v_all, v_1, v_2, v_0 = (velocities(bics, scene, state, c) for c in ("", "1", "2", "none"))
     c1, c2 = v_all[1][0], v_all[2][0]
     mid = os.path.join(work, "mid.h5")
@@ -127,8 +119,7 @@ def run_on(bics, scene, state, period, work):
     """bics run from a pair state for `period` strain units, a checkpoint kept every unit (a finished
     run is reused): the checkpoints"""
     os.makedirs(work, exist_ok=True)
-    with h5py.File(state, "r") as f:
-        t0 = float(f["header"][0])
+    t0 = bics_py.read_checkpoint(state).time
     run = os.path.join(work, "run")
     if not os.path.isfile(os.path.join(run, "summary.json")):
         text = [line for line in open(scene) if not line.startswith("t_end")]

@@ -10,10 +10,13 @@
 
 Every reader checks what it reads and raises bics.FormatError naming the file and the problem.
 """
-from .checkpoint import Checkpoint, read_checkpoint
+from .checkpoint import Checkpoint, moved, read_checkpoint, write_checkpoint
 from .errors import FormatError
 from .pair import PairStudy, read_pair_study
 from .run import Run, read_run
 from .scene import Scene
 
-__all__ = ["Checkpoint", "FormatError", "PairStudy", "Run", "read_checkpoint", "read_pair_study", "read_run", "Scene"]
+__all__ = [
+    "Checkpoint", "FormatError", "PairStudy", "Run", "moved", "read_checkpoint", "read_pair_study", "read_run", "Scene",
+    "write_checkpoint",
+]

@@ -1,5 +1,6 @@
 """bics checkpoints (checkpoint-*.h5 of bics run, state-W*.h5 of bics pair), format 2."""
 import dataclasses
+import os
 
 import h5py
 import numpy as np
@@ -90,3 +91,44 @@ def read_checkpoint(path, verify=True):
             definition[k] = v
     return Checkpoint(path, float(time), float(dt), step, p, coefficients, data["initial_volumes"], data["initial_areas"],
                       float(data["wall_seconds"][0]), definition, fmt)
+
+
+def moved(ck, cell, shift):
+    """A copy of the checkpoint with one cell (0-based) moved by the vector shift, its shape unchanged:
+    the (0, 0) coefficient of each coordinate (orthonormal Y00 = 1/sqrt(4 pi)) shifted."""
+    c = ck.coefficients.copy()
+    for k in range(3):
+        c[cell, k, lm_index(ck.p, 0, 0)] += shift[k] * np.sqrt(4.0 * np.pi)
+    return dataclasses.replace(ck, coefficients=c)
+
+
+def _string_attr(f, name, value):
+    # a fixed-length, null-terminated string, as bics writes (and reads) its attributes
+    b = value.encode()
+    f.attrs.create(name, np.array(b, dtype=f"S{len(b) + 1}"))
+
+
+def write_checkpoint(path, ck):
+    """Writes ck as bics does (format 2: the datasets, the run's definition and the checksum over
+    them), whole: into path.tmp, then renamed over path."""
+    cells, _, nlm = ck.coefficients.shape
+    if nlm != num_lm(ck.p):
+        raise FormatError(f"{path}: {nlm} coefficients per coordinate, not {num_lm(ck.p)} at p = {ck.p}")
+    inter = np.empty(ck.coefficients.size * 2)
+    inter[0::2], inter[1::2] = ck.coefficients.real.ravel(), ck.coefficients.imag.ravel()
+    data = {
+        "header": np.array([ck.time, ck.dt, float(ck.step), float(cells), float(ck.p)]),
+        "coefficients": inter,
+        "initial_volumes": np.asarray(ck.initial_volumes, dtype=float),
+        "initial_areas": np.asarray(ck.initial_areas, dtype=float),
+        "wall_seconds": np.array([ck.wall_seconds]),
+    }
+    definition = "".join(f"{k} = {v}\n" for k, v in ck.definition.items())
+    tmp = path + ".tmp"
+    with h5py.File(tmp, "w") as f:
+        for name in _DATASETS:
+            f.create_dataset(name, data=np.asarray(data[name], dtype="<f8"))
+        _string_attr(f, "definition", definition)
+        _string_attr(f, "format", "2")
+        _string_attr(f, "checksum", _fnv1a([np.asarray(data[n], dtype="<f8").tobytes() for n in _DATASETS] + [definition.encode()]))
+    os.replace(tmp, path)

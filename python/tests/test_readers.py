@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import bics
-from conftest import make_run
+from conftest import bics_call, make_run
 
 SCENE = """
 [[cell]]
@@ -87,6 +87,32 @@ def test_a_damaged_checkpoint_is_refused(run_dir, tmp_path):
     with pytest.raises(bics.FormatError, match="damaged"):
         bics.read_checkpoint(str(bad))
     assert bics.read_checkpoint(str(bad), verify=False).cells == 2
+
+
+def test_checkpoint_written_back_as_bics_writes_it(run_dir, tmp_path, bics_binary):
+    src = bics.read_run(str(run_dir)).checkpoints[-1]
+    c = bics.read_checkpoint(src)
+    # unchanged: the same datasets and the same checksum as bics's own file
+    same = tmp_path / "same.h5"
+    bics.write_checkpoint(str(same), c)
+    import h5py
+    with h5py.File(src, "r") as a, h5py.File(same, "r") as b:
+        assert a.attrs["checksum"] == b.attrs["checksum"]
+        for name in ("header", "coefficients", "initial_volumes", "initial_areas", "wall_seconds"):
+            np.testing.assert_array_equal(a[name][()], b[name][()])
+    # cell 1 moved by (0, 0.5, 0.25): bics reads the file (its checksum verified) and finds the
+    # centroid moved by that, cell 2 where it was
+    m = tmp_path / "moved.h5"
+    bics.write_checkpoint(str(m), bics.moved(c, 0, (0.0, 0.5, 0.25)))
+    def centroids(state):
+        r = bics_call(bics_binary, "probe", str(run_dir.parent / "scene.toml"), "--state", state, "--cell-velocities")
+        assert r.returncode == 0, r.stderr
+        rows = [line.split(",") for line in r.stdout.strip().splitlines()[1:]]
+        return np.array([[float(v) for v in row[1:4]] for row in rows])
+    before, after = centroids(str(same)), centroids(str(m))
+    np.testing.assert_allclose(after[0] - before[0], [0.0, 0.5, 0.25], atol=1e-12)
+    np.testing.assert_allclose(after[1], before[1], atol=0)
+    assert not os.path.exists(str(m) + ".tmp")
 
 
 def test_errors_name_the_file(tmp_path):
