@@ -5,7 +5,8 @@
 
 Every command `bics help` lists must appear in the section, every command the section names
 must exist, and every option the section gives a command (--name or -o) must be one of the
-options of that command's --help (for `bics accuracy STUDY`, the study's). Exits 1, naming each
+options of that command's --help (for `bics accuracy STUDY`, the study's); so must the options
+in `bics help`'s synopses. Exits 1, naming each
 mismatch, otherwise 0.
 """
 import re
@@ -43,7 +44,8 @@ def main():
         elif entries:
             entries[-1][1] += " " + line
     fails = []
-    listed = re.findall(r"^  ([a-z]+) ", run(bics, "help"), re.M)
+    usage = run(bics, "help")
+    listed = re.findall(r"^  ([a-z]+) ", usage, re.M)
     named = {e[0] for e in entries}
     for c in listed:
         if c not in named:
@@ -63,6 +65,14 @@ def main():
         for opt in sorted(options_of(line)):
             if opt not in helps[k]:
                 fails.append(f"the README gives `bics {k}` the option {opt}, which `bics {k} --help` lacks")
+    # the synopses of `bics help` name only options of the commands' --help
+    for cmd, synopsis in re.findall(r"^  ([a-z]+) (.*)$", usage, re.M):
+        if cmd in ("version", "help"):
+            continue
+        own = options_of(run(bics, cmd, "--help"))
+        for opt in sorted(options_of(synopsis)):
+            if opt not in own:
+                fails.append(f"`bics help` gives {cmd} the option {opt}, which `bics {cmd} --help` lacks")
     for f in fails:
         print("FAILED:", f)
     if fails:
