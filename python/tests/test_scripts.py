@@ -1,5 +1,5 @@
 """The analysis scripts print the same numbers on the shipped states as when this test was written
-(python/tests/expected/): plot_pair --summary, plot_crystal and pair_balance. Words must match
+(python/tests/expected/): plot_pair --summary, plot_crystal, pair_balance and plot_pair_distances. Words must match
 exactly, numbers to 1e-6 relative (pair_balance's come from bics probe runs)."""
 import os
 import re
@@ -53,3 +53,20 @@ def test_pair_balance(source_dir, tmp_path, bics_binary):
     out = script(source_dir, "pair_balance.py", "-o", str(tmp_path / "balance"), "--bics", bics_binary,
                  os.path.join(source_dir, "data/states/pair-skalak-2.9"))
     same(expected("pair_balance-pair-skalak-2.9.txt"), out)
+
+
+def test_plot_pair_distances(source_dir, tmp_path):
+    # the README's figure: the points are the shipped studies' rows, each gap from one study
+    args = ["-o", str(tmp_path / "d.png"), "--mark", "3,1.8342,converged"]
+    states = os.path.join(source_dir, "data/states")
+    out = script(source_dir, "plot_pair_distances.py", *args, os.path.join(states, "pair-bending:2.9,3.5,4"),
+                 os.path.join(states, "pair-answer-3-bending"), os.path.join(states, "pair-bending-near"))
+    same(expected("plot_pair_distances-bending.txt"), out.replace(source_dir + "/", ""))
+    assert os.path.getsize(tmp_path / "d.png") > 10000
+    # W = 5 of pair-bending ran to its t-max, not stationary; W = 6 twice
+    for studies, message in (([os.path.join(states, "pair-bending")], "W = 5 is not stationary"),
+                             ([os.path.join(states, "pair-bending-near"), os.path.join(states, "pair-bending-near:6")],
+                              "W = 6 is taken from both")):
+        r = subprocess.run(["/usr/bin/python3", os.path.join(source_dir, "scripts", "plot_pair_distances.py"), *args, *studies],
+                           capture_output=True, text=True)
+        assert r.returncode != 0 and message in r.stderr, r.stderr
