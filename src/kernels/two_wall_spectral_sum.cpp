@@ -38,7 +38,10 @@ TwoWallSpectralSum::TwoWallSpectralSum(const TwoWallSpectral& sp, double tol, in
   // nodes across the gap: measured for xi of about 0.6 (the box 18 x 36); the screened
   // singularities' transform narrows in height as xi grows
   nx_ = nx > 0 ? nx : int(std::ceil((6 + 1.4 * L) * std::max(1.0, sp.xi() / 0.6)));
-  msp_ = int(std::ceil(L)) + 1;  // Gaussian gridding at oversampling 2: error about exp(-0.75 pi msp)
+  // the spreading kernel exp(beta (sqrt(1 - z^2) - 1)) on width_ grid points at oversampling 2:
+  // error about 10^-(width_ - 1) (Barnett, Magland & af Klinteberg 2019), one digit to spare
+  width_ = int(std::ceil(L)) + 2;
+  beta_ = 2.30 * width_;
   // Chebyshev points of the first kind across the gap (interior: the kernel at a wall is a limit)
   for (int a = 0; a < nx_; ++a) {
     const double th = M_PI * (2 * a + 1) / (2.0 * nx_);
@@ -49,16 +52,13 @@ TwoWallSpectralSum::TwoWallSpectralSum(const TwoWallSpectral& sp, double tol, in
   my_ = int(std::floor(kmax * Ly_ / (2 * M_PI))), mz_ = int(std::floor(kmax * Lz_ / (2 * M_PI)));
   mry_ = fft_length(2 * (2 * my_ + 1)), mrz_ = fft_length(2 * (2 * mz_ + 1));
   if (mrz_ % 2) mrz_ = fft_length(mrz_ + 1);
-  // Greengard & Lee: tau = pi msp/(M^2 R (R - 1/2)) with M = Mr/R modes, R = 2
-  tau_y_ = M_PI * msp_ / (0.75 * double(mry_) * mry_);
-  tau_z_ = M_PI * msp_ / (0.75 * double(mrz_) * mrz_);
   // the modes of the half spectrum (c >= 0) within k_max, and their distinct |k|
   std::vector<double> ks;
   for (int a = -my_; a <= my_; ++a)
     for (int c = 0; c <= mz_; ++c) {
       const double ky = 2 * M_PI * a / Ly_, kz = 2 * M_PI * c / Lz_, k2 = ky * ky + kz * kz;
       if (k2 > kmax * kmax) continue;
-      const double deconv = M_PI / std::sqrt(tau_y_ * tau_z_) * std::exp(a * a * tau_y_ + c * c * tau_z_);
+      const double deconv = (2 * M_PI / kernel_transform(a, mry_)) * (2 * M_PI / kernel_transform(c, mrz_));
       modes_.push_back({a, c, -1, ky, kz, deconv});
       if (a != 0 || c != 0) ks.push_back(std::sqrt(k2));
     }
@@ -118,8 +118,8 @@ void TwoWallSpectralSum::lagrange(double x, double* l) const {
 // a point's gridding stencil: the Gaussian's values along y and z and the wrapped grid indices
 void TwoWallSpectralSum::make_stencil(double py, double pz, Stencil& st) const {
   int iy, iz;
-  kernel_1d(wrap_(py, Ly_), mry_, tau_y_, iy, st.gy.data());
-  kernel_1d(wrap_(pz, Lz_), mrz_, tau_z_, iz, st.gz.data());
+  kernel_1d(wrap_(py, Ly_), mry_, iy, st.gy.data());
+  kernel_1d(wrap_(pz, Lz_), mrz_, iz, st.gz.data());
   for (std::size_t s = 0; s < st.jy.size(); ++s) {
     st.jy[s] = ((iy + int(s)) % mry_ + mry_) % mry_;
     st.jz[s] = ((iz + int(s)) % mrz_ + mrz_) % mrz_;
@@ -132,20 +132,50 @@ double TwoWallSpectralSum::wrap_(double v, double L) {
   return 2 * M_PI * (t < 0 ? t + L : t) / L;
 }
 
-// the Gaussian exp(-(t - t_m)^2/(4 tau)) at the 2 msp grid points t_m = 2 pi m/n nearest the
-// normalized coordinate t in [0, 2 pi): the first index i0 (unwrapped) and the values
-void TwoWallSpectralSum::kernel_1d(double t, int n, double tau, int& i0, double* g) const {
-  const double h = 2 * M_PI / n;
-  const int c = int(std::floor(t / h));
-  i0 = c - msp_ + 1;
-  for (int l = 0; l < 2 * msp_; ++l) {
-    const double d = t - (i0 + l) * h;
-    g[l] = std::exp(-d * d / (4 * tau));
+// the kernel phi(t - t_m) = exp(beta (sqrt(1 - z^2) - 1)), z = (t - t_m)/alpha, alpha = width h/2,
+// at the width_ grid points t_m = m h (h = 2 pi/n) within alpha of the normalized coordinate t in
+// [0, 2 pi): the first index i0 (unwrapped) and the values
+void TwoWallSpectralSum::kernel_1d(double t, int n, int& i0, double* g) const {
+  const double h = 2 * M_PI / n, alpha = 0.5 * width_ * h;
+  i0 = int(std::ceil((t - alpha) / h));
+  for (int l = 0; l < width_; ++l) {
+    const double z = (t - (i0 + l) * h) / alpha, r = 1.0 - z * z;
+    g[l] = r > 0 ? std::exp(beta_ * (std::sqrt(r) - 1.0)) : 0.0;
   }
 }
 
+// phi's Fourier transform int phi(t) e^(-i k t) dt at the integer k on a grid of n points: Gauss-
+// Legendre on [-1, 1] (phi is even; 200 nodes resolve it, and cos(k alpha z) with k alpha < pi width/2,
+// to round-off)
+double TwoWallSpectralSum::kernel_transform(double k, int n) const {
+  static const std::vector<std::pair<double, double>> gl = [] {
+    const int m = 200;
+    std::vector<std::pair<double, double>> r;
+    for (int i = 1; i <= m; ++i) {
+      double x = std::cos(M_PI * (i - 0.25) / (m + 0.5)), dp = 0.0;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1.0, p1 = x;
+        for (int j = 2; j <= m; ++j) {
+          const double p2 = ((2 * j - 1) * x * p1 - (j - 1) * p0) / j;
+          p0 = p1, p1 = p2;
+        }
+        dp = m * (x * p1 - p0) / (x * x - 1.0);
+        const double dx = p1 / dp;
+        x -= dx;
+        if (std::abs(dx) < 1e-16) break;
+      }
+      r.emplace_back(x, 2.0 / ((1.0 - x * x) * dp * dp));
+    }
+    return r;
+  }();
+  const double alpha = 0.5 * width_ * 2 * M_PI / n;
+  double s = 0.0;
+  for (const auto& [z, w] : gl) s += w * std::exp(beta_ * (std::sqrt(1.0 - z * z) - 1.0)) * std::cos(k * alpha * z);
+  return alpha * s;
+}
+
 TwoWallSpectralSum::Field TwoWallSpectralSum::spread(const Points& y, const Points& q) const {
-  const int nch = fft_->channels, w = 2 * msp_;
+  const int nch = fft_->channels, w = width_;
   const std::size_t rs = fft_->real_size(), hs = fft_->half_size();
   std::fill(fft_->real, fft_->real + rs * nch, 0.0);
   std::vector<double> l(nx_), gyz(w * w);
@@ -245,7 +275,7 @@ TwoWallSpectralSum::Field TwoWallSpectralSum::spread(const Points& y, const Poin
 
 void TwoWallSpectralSum::interpolate(const Field& f, const Points& x, Points& u) const {
   require(f.grid.size() == fft_->real_size() * fft_->channels, "TwoWallSpectralSum: a field of another grid");
-  const int w = 2 * msp_;
+  const int w = width_;
   const std::size_t rs = fft_->real_size();
   const double norm = 1.0 / (double(mry_) * mrz_);
   std::vector<double> l(nx_);

@@ -201,7 +201,8 @@ TEST_CASE("A periodic box between two walls: the velocities are continuous as a 
 namespace {
 // the velocities of a scene with the table's and with the spectral smooth wall part (or with any
 // two [numerics] additions): the largest difference relative to the largest velocity
-double spectral_against_table(const std::string& text, bool deform_all, const std::string& first = "",
+double spectral_against_table(const std::string& text, bool deform_all,
+                              const std::string& first = "wall_smooth = \"table\"\n",
                               const std::string& second = "wall_smooth = \"spectral\"\n") {
   auto velocities = [&](const std::string& extra) {
     std::string t = text;

@@ -78,8 +78,8 @@ namespace bics::kernels {
 
 /// The sum over many points of TwoWallSpectral's smooth part: H by Chebyshev interpolation across
 /// the gap (its transform at nx nodes per mode, tabulated once) and a non-uniform FFT along the
-/// walls (Gaussian gridding, Greengard & Lee 2004, on FFTW), the near image's D^F over pairs of
-/// points in closed form.
+/// walls (spreading by the "exponential of semicircle" kernel, Barnett, Magland & af Klinteberg
+/// 2019, on FFTW), the near image's D^F over pairs of points in closed form.
 class TwoWallSpectralSum {
  public:
   /// nx: Chebyshev nodes across the gap (0: from the tolerance)
@@ -107,8 +107,8 @@ class TwoWallSpectralSum {
 
  private:
   const TwoWallSpectral& sp_;
-  int nx_, my_, mz_, mry_, mrz_, msp_;
-  double W_, Ly_, Lz_, tau_y_, tau_z_, setup_seconds_ = 0.0;
+  int nx_, my_, mz_, mry_, mrz_, width_;  // width_: the spreading kernel's points per dimension
+  double W_, Ly_, Lz_, beta_, setup_seconds_ = 0.0;
   std::vector<double> xa_, wa_;  // Chebyshev nodes and barycentric weights
   struct HalfMode {
     int a, c, m;  // mode (a, c), c >= 0, and its |k| in the table (-1: k = 0)
@@ -120,7 +120,8 @@ class TwoWallSpectralSum {
   struct Fft;
   std::unique_ptr<Fft> fft_;
   void lagrange(double x, double* l) const;
-  void kernel_1d(double t, int n, double tau, int& i0, double* g) const;
+  void kernel_1d(double t, int n, int& i0, double* g) const;
+  double kernel_transform(double k, int n) const;
   struct Stencil {
     explicit Stencil(int w) : gy(w), gz(w), jy(w), jz(w) {}
     std::vector<double> gy, gz;
