@@ -115,7 +115,7 @@ void TwoWallSpectralSum::lagrange(double x, double* l) const {
   for (int a = 0; a < nx_; ++a) l[a] /= s;
 }
 
-// a point's gridding stencil: the Gaussian's values along y and z and the wrapped grid indices
+// a point's spreading stencil: the kernel's values along y and z and the wrapped grid indices
 void TwoWallSpectralSum::make_stencil(double py, double pz, Stencil& st) const {
   int iy, iz;
   kernel_1d(wrap_(py, Ly_), mry_, iy, st.gy.data());
