@@ -150,9 +150,10 @@ int pair(const Args& args) {
   cl->add_option("--rule", rule,
                  "fit: every strain unit dZ(t) = Z + B exp(-t/tau) is fitted over the last L, 1.5 L and 2 L strain "
                  "units; dZ0 is the mean of the three Z, its error bar the larger of their spread and the change of "
-                 "dZ0 over the last L/2; the gap is done when the error bar is within A dZ0. The fits use dZ from "
-                 "its first maximum on (the pair overshoots its distance; at the turning point dZ looks as if at "
-                 "rest). range: dZ and dX themselves within V T over the last T strain units, dX also within X "
+                 "dZ0 over the last L/2; the gap is done when the error bar is within A dZ0 and dX has stayed "
+                 "positive over the last L (a stable pair's downstream cell sits above the mid-plane). The fits use "
+                 "dZ from its first maximum on (the pair overshoots its distance; at the turning point dZ looks as "
+                 "if at rest). range: dZ and dX themselves within V T over the last T strain units, dX also within X "
                  "|dX|; mean: their means over the last two windows within those bounds of each other, the last "
                  "window's means reported (for a pair that oscillates about its distance; use several periods, "
                  "--window 15)")

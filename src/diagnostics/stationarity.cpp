@@ -38,4 +38,12 @@ WindowVerdict judge(const WindowRule& rule, const std::vector<OrbitPoint>& orbit
   return v;
 }
 
+bool fit_rule_stationary(const LimitEstimate& e, double accuracy, const std::vector<OrbitPoint>& orbit, double window) {
+  if (!e.valid || orbit.empty() || e.error > accuracy * std::abs(e.value)) return false;
+  const double t0 = orbit.back().t - window - 1e-9;
+  for (auto it = orbit.rbegin(); it != orbit.rend() && it->t >= t0; ++it)
+    if (!(it->dX > 0)) return false;
+  return true;
+}
+
 }  // namespace bics::diagnostics

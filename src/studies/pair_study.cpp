@@ -286,7 +286,7 @@ bool PairStudy::run_gap(double W, long& steps_here) {
       // the estimate made at this strain unit (feed, every tenth orbit point)
       if ((orbit.size() - 1) % 10 == 0 && estimate.valid) {
         dz_error = estimate.error;
-        stationary = estimate.error <= accuracy * std::abs(estimate.value);
+        stationary = diagnostics::fit_rule_stationary(estimate, accuracy, orbit, fit_window);
       }
     } else {
       const diagnostics::WindowVerdict v = diagnostics::judge(window_rule, orbit);
@@ -301,10 +301,13 @@ bool PairStudy::run_gap(double W, long& steps_here) {
       const double rate = back.t > before.t ? (back.dZ - before.dZ) / (back.t - before.t) : 0.0;
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_max - sim.time());
-      char limit[128] = "";
+      char limit[192] = "";
       if (fit && estimate.valid)
-        std::snprintf(limit, sizeof limit, "  limit %.4f +- %.4f W (%.2f %%, asked %.2g %%)", estimate.value / W,
-                      estimate.error / W, 100 * estimate.error / std::abs(estimate.value), 100 * accuracy);
+        std::snprintf(limit, sizeof limit, "  limit %.4f +- %.4f W (%.2f %%, asked %.2g %%%s)", estimate.value / W,
+                      estimate.error / W, 100 * estimate.error / std::abs(estimate.value), 100 * accuracy,
+                      estimate.error <= accuracy * std::abs(estimate.value) && !stationary
+                          ? "; dX <= 0 in the last fit window: not a stable pair's rest"
+                          : "");
       else if (fit && std::isnan(estimator.first_maximum()))
         std::snprintf(limit, sizeof limit, "  (the fit waits for dZ's first maximum)");
       std::fprintf(stderr,

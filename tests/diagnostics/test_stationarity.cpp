@@ -1,8 +1,12 @@
 // bics pair's window rules (--rule range, --rule mean) on orbits whose answer is known in closed
 // form: an exponential approach (when each bound is first met), and a limit cycle (the range never
-// settles, the means do, at the cycle's centre).
+// settles, the means do, at the cycle's centre); its fit rule's condition on dX on shipped orbits.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "bics/diagnostics/stationarity.hpp"
@@ -72,4 +76,55 @@ TEST_CASE("mean rule: a limit cycle's means settle at its centre, its range neve
     return q;
   };
   CHECK(first_stationary(mean, drifting, 150) < 0);
+}
+
+namespace {
+// bics pair's fit rule replayed on a shipped orbit (dZ in R, estimates every strain unit, flat =
+// a quarter of the accuracy of the initial dZ = 1.2 W, from dZ's first maximum on): the first
+// time it calls the pair stationary, with or without the condition on dX; -1 if never
+struct Stop {
+  double t = -1.0, dz0 = 0.0;
+};
+Stop replay(const std::string& file, double W, bool dx_condition) {
+  std::ifstream in(std::string(BICS_SOURCE_DIR) + "/" + file);
+  REQUIRE(in);
+  std::string line;
+  std::getline(in, line);
+  const double accuracy = 0.01, L = 20.0;
+  bics::diagnostics::LimitEstimator est(L, 0.25 * accuracy * 1.2 * W, true);
+  std::vector<OrbitPoint> orbit;
+  while (std::getline(in, line)) {
+    OrbitPoint q{};
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &q.t, &q.dX, &q.dZ) == 3);
+    orbit.push_back(q);
+    est.add(q.t, q.dZ);
+    if ((orbit.size() - 1) % 10 != 0) continue;
+    const bics::diagnostics::LimitEstimate e = est.update();
+    const bool stop = dx_condition ? bics::diagnostics::fit_rule_stationary(e, accuracy, orbit, L)
+                                   : e.valid && e.error <= accuracy * std::abs(e.value);
+    if (stop) return {q.t, e.value};
+  }
+  return {};
+}
+}  // namespace
+
+TEST_CASE("fit rule: a pair resting on a plateau after its overshoot, dX through zero, is not stationary",
+          "[diagnostics]") {
+  // data/states/pair-bending, bics pair's capsules with bending from dZ = 1.2 W: at W = 6 the pair
+  // overshoots far and its dZ rests near 2.75 W while dX passes through zero; the fit alone took
+  // that for the limit at t = 407 (the run stopped there). With dX > 0 asked over the last fit
+  // window it is not stationary by the end of the orbit; the pairs at W = 2.9 and 3.5, whose dX
+  // stays positive, stop where they did (pair.csv: t = 98 and 168, 1.8456 and 1.8379 W).
+  const Stop w6 = replay("data/states/pair-bending/orbit-W6.00.csv", 6.0, false);
+  CHECK(w6.t == Approx(407.0));
+  CHECK(w6.dz0 / 6.0 == Approx(2.7487).margin(1e-4));
+  CHECK(replay("data/states/pair-bending/orbit-W6.00.csv", 6.0, true).t < 0);
+  for (const auto& [W, t, z] : {std::tuple{2.9, 98.0, 1.8456}, std::tuple{3.5, 168.0, 1.8379}}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "data/states/pair-bending/orbit-W%.2f.csv", W);
+    const Stop s = replay(name, W, true);
+    INFO("W = " << W << ": t = " << s.t << ", dZ0 = " << s.dz0 / W << " W");
+    CHECK(s.t == Approx(t));
+    CHECK(s.dz0 / W == Approx(z).margin(1e-4));
+  }
 }

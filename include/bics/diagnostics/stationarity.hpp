@@ -1,9 +1,11 @@
 #pragma once
 // Whether a pair's orbit (t, dX, dZ) has come to rest by its spread over a window: bics pair's
 // --rule range (the values themselves) and --rule mean (their means over the last two windows,
-// for a pair in a limit cycle, whose cells' shapes oscillate). The default rule, a fit of the
-// relaxation, is diagnostics/relaxation.hpp's LimitEstimator.
+// for a pair in a limit cycle, whose cells' shapes oscillate); and the default rule's test of an
+// estimate of the limit (diagnostics/relaxation.hpp's LimitEstimator).
 #include <vector>
+
+#include "bics/diagnostics/relaxation.hpp"
 
 namespace bics::diagnostics {
 
@@ -38,5 +40,13 @@ struct WindowVerdict {
 };
 /// the verdict at the orbit's last point
 WindowVerdict judge(const WindowRule& rule, const std::vector<OrbitPoint>& orbit);
+
+/// bics pair's fit rule at the orbit's last point, given the estimate of dZ's limit made there:
+/// its error bar within `accuracy` of its value, and dX > 0 at every orbit point of the last
+/// `window` time units. The paper's theory puts the downstream cell of a stable pair above the
+/// mid-plane (dX0/W ~ (R/W)^3 > 0), as every stationary pair bics has found; after an overshoot
+/// the pair's dZ can rest on a plateau while dX passes through zero, which the fit alone takes
+/// for the limit (at W = 6 from dZ = 1.2 W: 2.75 W at t = 407, dX = -1.3e-4 R).
+bool fit_rule_stationary(const LimitEstimate& e, double accuracy, const std::vector<OrbitPoint>& orbit, double window);
 
 }  // namespace bics::diagnostics

@@ -7,7 +7,8 @@
 // dZ = dz0 W and dX = dx0, in a periodic box (dZ is the minimum image) or a laterally unbounded
 // gap. They are advanced until the stationary distance is known: with the rule fit until the
 // limit of dZ(t) from its first maximum on (the pair overshoots its distance), fitted every strain
-// unit (diagnostics::LimitEstimator), has an error bar within `accuracy` of itself; with the
+// unit (diagnostics::LimitEstimator), has an error bar within `accuracy` of itself while dX has
+// stayed positive over the last fit window (diagnostics::fit_rule_stationary); with the
 // window rules range and mean by diagnostics::judge; or until t_max (then reported as not
 // stationary).
 //
