@@ -265,6 +265,23 @@ bool PairStudy::run_gap(double W, long& steps_here) {
   double dz_error = -1.0;                  // the reported dZ0's error bar (< 0: none yet)
   double next = 0.1;                       // the same sequence of output times as an uninterrupted run
   while (next < sim.time() + 1e-9) next += 0.1;
+  // the rule's verdict at the orbit's last point
+  auto verdict = [&]() {
+    if (fit) {
+      // the estimate made at this strain unit (feed, every tenth orbit point)
+      if ((orbit.size() - 1) % 10 == 0 && estimate.valid) {
+        dz_error = estimate.error;
+        stationary = diagnostics::fit_rule_stationary(estimate, accuracy, orbit, fit_window);
+      }
+    } else {
+      const diagnostics::WindowVerdict v = diagnostics::judge(window_rule, orbit);
+      if (v.judged) stationary = v.stationary, dz_error = v.dz_spread, last_window = v.last;
+    }
+  };
+  // a continued gap is judged where it continues, as the uninterrupted run was: its state is
+  // saved at a strain unit before the rule is asked there, and a run stopped in between (or a
+  // stationary gap whose row was lost) would otherwise pass over that verdict
+  if (continued) verdict();
   while (sim.time() < t_max - 1e-9 && !stationary) {
     sim.step(next);
     for (const auto& d : sim.drift()) corrections += d.corrected ? 1 : 0;
@@ -282,16 +299,7 @@ bool PairStudy::run_gap(double W, long& steps_here) {
     next += 0.1;
     record();
     if (orbit.size() % 10 == 1) save_state();  // every strain unit
-    if (fit) {
-      // the estimate made at this strain unit (feed, every tenth orbit point)
-      if ((orbit.size() - 1) % 10 == 0 && estimate.valid) {
-        dz_error = estimate.error;
-        stationary = diagnostics::fit_rule_stationary(estimate, accuracy, orbit, fit_window);
-      }
-    } else {
-      const diagnostics::WindowVerdict v = diagnostics::judge(window_rule, orbit);
-      if (v.judged) stationary = v.stationary, dz_error = v.dz_spread, last_window = v.last;
-    }
+    verdict();
     if (rank == 0 && (orbit.size() % 50 == 1 || orbit.size() == 11)) {
       // after the first strain unit and every 5: the rate of dZ over the last strain unit, the
       // fit rule's estimate, and the time left at most (to --t-max, at the pace since this

@@ -63,6 +63,14 @@ grep -Eq "dZ0 = [0-9.]+ R = [0-9.]+ W [+]- 0[.][0-9]+ W, .* after 4 strain units
 cut -d, -f1-6,8,9 ffull/pair.csv > a.csv
 cut -d, -f1-6,8,9 fpart/pair.csv > b.csv
 diff a.csv b.csv > diff.log || { cat diff.log; fail "the continued fit-rule row differs from the uninterrupted one's"; }
+# a stationary gap whose row is missing (a run stopped after saving its state at the strain unit
+# where the rule was then asked) is judged where its state is, and its row written, without a
+# step more
+head -1 ffull/pair.csv > lost.csv && mv lost.csv ffull/pair.csv
+"$bics" pair -o ffull $fopts > f4.log 2>&1 || { cat f4.log; fail "the gap whose row was lost"; }
+grep -q "continuing from ffull/state-W3.00.h5 at t = 4$" f4.log || { cat f4.log; fail "it continues from the state at t = 4"; }
+cut -d, -f1-6,8,9 ffull/pair.csv > c.csv
+diff a.csv c.csv > diff.log || { cat diff.log; fail "the rewritten row differs from the one that was lost"; }
 
 # two gaps not stationary by --t-max, continued by one command with a raised --t-max: the second
 # gap's continuation rewrites the table, which keeps the first gap's new row
