@@ -162,7 +162,7 @@ int run(const Args& args) {
   }
   // --resume: the diagnostics rows up to the checkpoint's time, checked before anything is written
   const fs::path csv = dir / "diagnostics.csv";
-  std::vector<std::string> keep;
+  std::size_t keep = 0;  // its lines to keep
   if (resume && fs::exists(csv)) keep = io::diagnostics_rows_until(csv, resumed.time * io::output_time_unit(s), s);
   if (!from.empty())
     require(fs::weakly_canonical(fs::absolute(from).parent_path()) != fs::weakly_canonical(fs::absolute(dir)),
@@ -234,17 +234,15 @@ int run(const Args& args) {
   setup_stage.reset();
   const PetscLogStage stepping = log::stage("TimeStepping"), output = log::stage("Output");
   const double t_end = s.numerics.t_end, every = s.output.every, ck_every = s.output.checkpoint_every;
-  double next_out = (std::floor(sim.time() / every + 1e-9) + 1) * every;
-  double next_ck = (std::floor(sim.time() / ck_every + 1e-9) + 1) * ck_every;
   const double sf_every = s.output.surfaces ? s.output.surfaces_every : 2.0 * t_end + 1.0;
-  double next_sf = (std::floor(sim.time() / sf_every + 1e-9) + 1) * sf_every;
+  io::OutputTimes next_out(every, sim.time()), next_ck(ck_every, sim.time()), next_sf(sf_every, sim.time());
   const double t_start = sim.time();
   long steps_here = 0;
   std::size_t logged = 0;  // lines of sim.log() printed
   bool stopped = false;
   const auto at_end = [&] { return sim.time() >= t_end - 1e-12 * std::max(1.0, t_end); };
   while (!at_end()) {
-    const double until = std::min({next_out, next_ck, next_sf, t_end});
+    const double until = std::min({next_out.next(), next_ck.next(), next_sf.next(), t_end});
     const bool lands = sim.time() + sim.next_dt() >= until - 1e-9 * sim.next_dt();
     const std::vector<io::CellRow> before = lands ? writer.rows(false) : std::vector<io::CellRow>{};
     {
@@ -255,9 +253,9 @@ int run(const Args& args) {
       std::fprintf(stderr, "%s\n", sim.log()[logged].c_str());  // volume corrections
     ++steps_here;
     log::StageScope in_output(output);
-    if (sim.time() >= next_out - 1e-9 * sim.last_dt() || at_end()) {
+    if (next_out.due(sim.time(), sim.last_dt()) || at_end()) {
       writer.write_row(writer.rows(), before.empty() ? writer.rows(false) : before, sim.last_dt());
-      next_out += every;
+      next_out.advance();
       if (rank == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double left = el / std::max(sim.time() - t_start, 1e-300) * (t_end - sim.time());
@@ -265,13 +263,13 @@ int run(const Args& args) {
                      sim.time(), t_end, sim.steps(), sim.last_dt(), writer.gmres_iterations(), el, left);
       }
     }
-    if (sim.time() >= next_sf - 1e-9 * sim.last_dt() || (at_end() && s.output.surfaces)) {
-      if (sim.time() >= next_sf - 1e-9 * sim.last_dt()) next_sf += sf_every;
+    if (next_sf.due(sim.time(), sim.last_dt()) || (at_end() && s.output.surfaces)) {
+      if (next_sf.due(sim.time(), sim.last_dt())) next_sf.advance();
       writer.write_surfaces();
     }
-    if (sim.time() >= next_ck - 1e-9 * sim.last_dt()) {
+    if (next_ck.due(sim.time(), sim.last_dt())) {
       write_checkpoint();
-      next_ck += ck_every;
+      next_ck.advance();
     }
     if (max_steps >= 0 && steps_here >= max_steps) {
       write_checkpoint();

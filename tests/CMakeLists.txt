@@ -36,6 +36,7 @@ add_executable(bics_tests
   scene/test_effects.cpp
   scene/test_fuzz.cpp
   io/test_checkpoint.cpp
+  io/test_output_times.cpp
   diagnostics/test_relaxation.cpp
   diagnostics/test_stationarity.cpp
 )

@@ -149,30 +149,31 @@ std::string diagnostics_header(const scene::Scene& s) {
   return h;
 }
 
-std::vector<std::string> diagnostics_rows_until(const fs::path& csv, double t, const scene::Scene& s) {
+std::size_t diagnostics_rows_until(const fs::path& csv, double t, const scene::Scene& s) {
+  // read line by line: a long run's diagnostics.csv is not held in memory
   const std::string header = diagnostics_header(s);
   std::ifstream in(csv);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
   const std::string fix = "; restore it from a copy, or start the run anew with --overwrite";
-  require(!lines.empty() && lines[0] == header, csv.string() + " does not begin with this scene's header" + fix);
+  std::string l;
+  require(std::getline(in, l) && l == header, csv.string() + " does not begin with this scene's header" + fix);
   const auto fields = std::count(header.begin(), header.end(), ',');
-  std::vector<std::string> keep = {lines[0]};
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const std::string& l = lines[i];
+  std::size_t keep = 1, line = 1;
+  while (std::getline(in, l)) {
+    ++line;
     char* end = nullptr;
     const double ti = std::strtod(l.c_str(), &end);
     const bool whole =
         std::count(l.begin(), l.end(), ',') == fields && end != l.c_str() && *end == ',' && std::isfinite(ti);
     if (!whole) {
-      require(i + 1 == lines.size(),
-              csv.string() + ":" + std::to_string(i + 1) + " is damaged (not a whole row)" + fix);
+      std::string next;
+      require(!std::getline(in, next),
+              csv.string() + ":" + std::to_string(line) + " is damaged (not a whole row)" + fix);
       break;
     }
-    if (ti > t + 1e-12 * std::max(1.0, std::abs(t))) break;
-    keep.push_back(l);
+    if (ti > t + 1e-12 * std::max(1.0, std::abs(t))) break;  // the rows after the checkpoint are dropped
+    keep = line;
   }
-  require(keep.size() > 1, csv.string() + " holds no row up to the checkpoint's t = " + std::to_string(t) + fix);
+  require(keep > 1, csv.string() + " holds no row up to the checkpoint's t = " + std::to_string(t) + fix);
   return keep;
 }
 
@@ -209,7 +210,7 @@ RunWriter::RunWriter(const scene::Scene& s, std::vector<std::pair<std::string, s
 
 RunWriter::~RunWriter() = default;
 
-void RunWriter::open(bool overwrite, bool resume, const std::vector<std::string>& kept_rows,
+void RunWriter::open(bool overwrite, bool resume, std::size_t kept_lines,
                      const std::vector<fs::path>& old_checkpoints) {
   if (rank_ == 0) {
     fs::create_directories(dir_);
@@ -231,8 +232,10 @@ void RunWriter::open(bool overwrite, bool resume, const std::vector<std::string>
     out.open(tmp, std::ios::trunc);
     require(bool(out), "cannot write " + tmp.string() + "; check that the output directory is writable");
     out.precision(12);
-    if (kept_rows.empty()) out << diagnostics_header(s_) << "\n";
-    for (const auto& l : kept_rows) out << l << "\n";
+    if (kept_lines == 0) out << diagnostics_header(s_) << "\n";
+    std::ifstream old(csv);  // on resume its first kept_lines lines, as diagnostics_rows_until checked them
+    std::string l;
+    for (std::size_t k = 0; k < kept_lines && std::getline(old, l); ++k) out << l << "\n";
     out.close();
     fs::rename(tmp, csv);
     out.open(csv, std::ios::app);

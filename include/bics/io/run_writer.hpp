@@ -5,6 +5,7 @@
 // marks a finished run); and what a resumed run reads back of them.
 #include <mpi.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -29,13 +30,32 @@ class SurfaceWriter;
 std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path& dir);
 /// the header of the scene's diagnostics.csv
 std::string diagnostics_header(const scene::Scene& s);
-/// The header and rows of diagnostics.csv up to time t (the checkpoint a run resumes from, in
-/// the scene's output time unit): the header must be the scene's and every row whole, else a
-/// bics::Error names the line. Only the last line may be cut short (a run killed while writing it,
-/// after its last checkpoint); it is dropped.
-std::vector<std::string> diagnostics_rows_until(const std::filesystem::path& csv, double t, const scene::Scene& s);
+/// The number of lines of diagnostics.csv (its header and rows) up to time t (the checkpoint a run
+/// resumes from, in the scene's output time unit): the header must be the scene's and every row
+/// whole, else a bics::Error names the line. Only the last line may be cut short (a run killed
+/// while writing it, after its last checkpoint); it is dropped. Read line by line, in constant
+/// memory.
+std::size_t diagnostics_rows_until(const std::filesystem::path& csv, double t, const scene::Scene& s);
 /// the scene's output unit of time (1, or 1/shear_rate in s with [output] units = "physical")
 double output_time_unit(const scene::Scene& s);
+
+/// The output times k * every, k = 1, 2, ... after a given time, by their index k: a sum of every's
+/// drifts from the steps' times over a long run (after 3900 outputs of every 0.1 at steps of 0.02
+/// it missed the step at t = 389.5 by more than the comparison's 2e-11 and took every later row one
+/// step late), and a resumed run would restart the sum elsewhere; k * every is the same in both.
+class OutputTimes {
+ public:
+  /// the first time after t (a time within 1e-9 every of a multiple counts as that multiple)
+  OutputTimes(double every, double t) : every_(every), k_(static_cast<long long>(std::floor(t / every + 1e-9)) + 1) {}
+  double next() const { return double(k_) * every_; }
+  /// whether the time t, reached by a step dt, is at or past the next output time
+  bool due(double t, double dt) const { return t >= next() - 1e-9 * dt; }
+  void advance() { ++k_; }
+
+ private:
+  double every_;
+  long long k_;
+};
 
 /// One cell's diagnostics at an output time (reduced units)
 struct CellRow {
@@ -49,9 +69,9 @@ class RunWriter {
             std::filesystem::path dir, const solver::Simulation& sim, const solver::CellModel& model, MPI_Comm comm);
   ~RunWriter();
   /// Makes the directory; with overwrite removes an earlier run's outputs (old_checkpoints among
-  /// them); writes diagnostics.csv anew, whole (the header, or on resume the kept rows, through a
-  /// temporary file); opens the surfaces' file (continued on resume).
-  void open(bool overwrite, bool resume, const std::vector<std::string>& kept_rows,
+  /// them); writes diagnostics.csv anew, whole (the header, or on resume its first kept_lines
+  /// lines, through a temporary file); opens the surfaces' file (continued on resume).
+  void open(bool overwrite, bool resume, std::size_t kept_lines,
             const std::vector<std::filesystem::path>& old_checkpoints);
   /// every cell's diagnostics now, on every rank in scene order; with_stress false: without the
   /// stresslets (the membrane loads), as the rows taken before a step need only positions
