@@ -114,9 +114,7 @@ TEST_CASE("fit rule: a pair resting on a plateau after its overshoot, dX through
   // overshoots far and its dZ rests near 2.75 W while dX passes through zero; the fit alone took
   // that for the limit at t = 407 (the run stopped there). With dX > 0 asked over the last fit
   // window it is not stationary by the end of the orbit; the pairs at W = 2.9 and 3.5, whose dX
-  // stays positive, stop where they did (pair.csv: t = 98 and 168, 1.8456 and 1.8379 W), and W = 4
-  // at t = 300 with 1.8324 W (its row in pair.csv, t = 308, came from a continuation from the state
-  // at t = 300 that passed over the verdict there; studies::PairStudy now repeats it)
+  // stays positive, stop where they did (pair.csv: t = 98, 168 and 300, 1.8456, 1.8379 and 1.8324 W)
   const Stop w6 = replay("data/states/pair-bending/orbit-W6.00.csv", 6.0, false);
   CHECK(w6.t == Approx(407.0));
   CHECK(w6.dz0 / 6.0 == Approx(2.7487).margin(1e-4));
