@@ -54,11 +54,15 @@ TwoWallSpectralSum::TwoWallSpectralSum(const TwoWallSpectral& sp, double tol, in
   if (mrz_ % 2) mrz_ = fft_length(mrz_ + 1);
   // the modes of the half spectrum (c >= 0) within k_max, and their distinct |k|
   std::vector<double> ks;
+  // the deconvolution's factors 2 pi / phi^(k), once per |a| and per c (phi is even)
+  std::vector<double> dy(my_ + 1), dz(mz_ + 1);
+  for (int a = 0; a <= my_; ++a) dy[a] = 2 * M_PI / kernel_transform(a, mry_);
+  for (int c = 0; c <= mz_; ++c) dz[c] = 2 * M_PI / kernel_transform(c, mrz_);
   for (int a = -my_; a <= my_; ++a)
     for (int c = 0; c <= mz_; ++c) {
       const double ky = 2 * M_PI * a / Ly_, kz = 2 * M_PI * c / Lz_, k2 = ky * ky + kz * kz;
       if (k2 > kmax * kmax) continue;
-      const double deconv = (2 * M_PI / kernel_transform(a, mry_)) * (2 * M_PI / kernel_transform(c, mrz_));
+      const double deconv = dy[std::abs(a)] * dz[c];
       modes_.push_back({a, c, -1, ky, kz, deconv});
       if (a != 0 || c != 0) ks.push_back(std::sqrt(k2));
     }
